@@ -1,0 +1,95 @@
+"""Printing sympy expressions as plain scalar Python on `math`.
+
+The printed code uses only floats, the math module, conditional expressions
+and min/max, so the same text runs under CPython and compiles with numba.
+Floats print with repr(), so the source is exact and reproducible.
+"""
+from __future__ import annotations
+
+import sympy
+from sympy.printing.pycode import PythonCodePrinter
+
+
+class ScalarPrinter(PythonCodePrinter):
+    """PythonCodePrinter with hydronet's names and a few numba-safe forms."""
+
+    def __init__(self, names: dict):
+        super().__init__({"fully_qualified_modules": True, "standard": "python3"})
+        self.names = names
+
+    def _print_Symbol(self, expr):
+        try:
+            return self.names[expr]
+        except KeyError:
+            raise KeyError(f"codegen has no name for symbol {expr}") from None
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0" if abs(int(expr)) < 2**53 else repr(float(expr))
+
+    def _print_Rational(self, expr):
+        return repr(float(expr))
+
+    def _print_Half(self, expr):
+        return "0.5"
+
+    def _print_Pow(self, expr, rational=False):
+        base, exponent = expr.args
+        if exponent == sympy.Rational(1, 2):
+            return f"math.sqrt({self._print(base)})"
+        if exponent == -1:
+            return f"1.0/{self.parenthesize(base, sympy.printing.precedence.PRECEDENCE['Pow'])}"
+        if exponent.is_Integer and 1 < int(exponent) <= 4:
+            base_text = self.parenthesize(base, sympy.printing.precedence.PRECEDENCE["Pow"])
+            return "*".join([base_text] * int(exponent))
+        if exponent.is_Integer:
+            base_text = self.parenthesize(base, sympy.printing.precedence.PRECEDENCE["Pow"])
+            return f"{base_text}**{int(exponent)}"
+        return super()._print_Pow(expr, rational=rational)
+
+    def _print_sign(self, expr):
+        x = self._print(expr.args[0])
+        return f"(1.0 if {x} > 0.0 else (-1.0 if {x} < 0.0 else 0.0))"
+
+    def _print_Heaviside(self, expr):
+        x = self._print(expr.args[0])
+        return f"(1.0 if {x} > 0.0 else 0.0)"
+
+    def _print_Abs(self, expr):
+        return f"abs({self._print(expr.args[0])})"
+
+    def _print_Min(self, expr):
+        return self._nested("min", expr.args)
+
+    def _print_Max(self, expr):
+        return self._nested("max", expr.args)
+
+    def _nested(self, name, args):
+        args = sorted(args, key=sympy.default_sort_key)
+        text = self._print(args[0])
+        for arg in args[1:]:
+            text = f"{name}({text}, {self._print(arg)})"
+        return text
+
+    def _print_floor(self, expr):
+        return f"float(math.floor({self._print(expr.args[0])}))"
+
+    def _print_BooleanTrue(self, expr):
+        return "True"
+
+    def _print_BooleanFalse(self, expr):
+        return "False"
+
+    def _print_Piecewise(self, expr):
+        pieces = list(expr.args)
+        text = None
+        for value, condition in reversed(pieces):
+            if text is None:
+                text = f"({self._print(value)})"
+                if condition != sympy.true:
+                    text = f"({self._print(value)} if {self._print(condition)} else math.nan)"
+                continue
+            text = f"({self._print(value)} if {self._print(condition)} else {text})"
+        return text

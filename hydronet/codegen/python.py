@@ -1,0 +1,467 @@
+"""The codegen stage: ReducedSystem -> GeneratedModel (one Python module's source).
+
+The module has five functions of plain scalar code on `math` (numba-ready):
+
+    derived_parameters(p)      parameters bound to expressions of others, in place
+    initial_state(p)           the start vector
+    derivatives(t, x, p, w)    dx/dt
+    jacobian(t, x, p, w)       d(dx/dt)/dx, dense, from symbolic forward mode
+    outputs(t, x, p, w)        every observable, in OUTPUT_NAMES order
+
+``p`` is the parameter vector (PARAMETER_NAMES), so a new parameter value needs
+no regeneration; ``w`` holds the last solution of each nonlinear loop (the
+next Newton guess). Every assignment carries a comment naming the component,
+the equation and its file:line. Common subexpressions are shared (sympy
+``cse``, once per function, in canonical order), and the same reduced system
+always gives the same text.
+"""
+from __future__ import annotations
+
+import hashlib
+import itertools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import sympy
+
+from ..lang.expressions import TIME
+from ..version import __version__ as _version
+from ..reduce.reduced import Assignment, ImplicitBlock, ReducedSystem
+from .forward import Statement, propagate
+from .naming import Namer
+from .printer import ScalarPrinter
+
+NEWTON_ITERATIONS = 50
+NEWTON_TOLERANCE = 1e-12
+
+
+@dataclass
+class GeneratedModel:
+    name: str
+    source: str
+    source_hash: str
+    state_names: tuple
+    state_nominals: tuple
+    parameter_names: tuple
+    parameter_values: tuple          # numbers; NaN for bound parameters (derived at run time)
+    bound_parameters: tuple          # names of parameters computed by derived_parameters
+    output_names: tuple
+    jacobian_sparsity: tuple         # ((row, column), ...)
+    work_size: int
+    reduced: ReducedSystem
+
+    def __str__(self) -> str:
+        return self.source
+
+
+class _Names(dict):
+    """Symbol -> identifier, handing out new identifiers on first use."""
+
+    def __init__(self, namer: Namer):
+        super().__init__()
+        self.namer = namer
+
+    def __missing__(self, symbol):
+        name = self.namer(str(symbol))
+        self[symbol] = name
+        return name
+
+
+class Generator:
+    def __init__(self, reduced: ReducedSystem, describe_file=None):
+        self.reduced = reduced
+        self.describe_file = describe_file or (lambda f: Path(f).name if f else "?")
+        self.names = _Names(Namer())
+        self.names[TIME] = "t"
+        self.printer = ScalarPrinter(self.names)
+        self.states = reduced.states
+        self.state_index = {s.symbol: k for k, s in enumerate(self.states)}
+        self.parameter_index = {p.symbol: k for k, p in enumerate(reduced.parameters)}
+        for state in self.states:
+            self.names[state.symbol]  # states first, so their names are the plain ones
+        for parameter in reduced.parameters:
+            self.names[parameter.symbol]
+        self.work_slots = {}
+        for step in reduced.steps:
+            if isinstance(step, ImplicitBlock) and not step.linear:
+                for tear in step.tearing:
+                    self.work_slots[tear] = len(self.work_slots)
+        self.shared = itertools.count()
+
+    # ---------------------------------------------------------------- helpers
+    def print(self, expression) -> str:
+        return self.printer.doprint(expression)
+
+    def comment(self, origin) -> str:
+        location = origin.location
+        where = self.describe_file(location.file)
+        if location.line:
+            where += f":{location.line}"
+        who = origin.instance or "circuit"
+        text = f"  {origin.text}" if origin.text else ""
+        return f"{who} ({origin.component}) {origin.item}{text}  [{where}]"
+
+    def unpack(self, used: set, indent: str) -> list[str]:
+        """Reads of the states and parameters a function body uses."""
+        lines = []
+        for state in self.states:
+            if state.symbol in used:
+                k = self.state_index[state.symbol]
+                lines.append(f"{indent}{self.names[state.symbol]} = x[{k}]  # state {state.name} "
+                             f"[{state.unit or '1'}]")
+        for parameter in self.reduced.parameters:
+            if parameter.symbol in used:
+                k = self.parameter_index[parameter.symbol]
+                lines.append(f"{indent}{self.names[parameter.symbol]} = p[{k}]  # "
+                             f"{parameter.name} [{parameter.unit or '1'}]")
+        return lines
+
+    def body(self, items: list, indent: str) -> tuple[list[str], set]:
+        """Source lines for Statements (shared subexpressions extracted) and raw
+        line blocks; also the set of symbols read."""
+        statements = [item for item in items if isinstance(item, Statement)]
+        prefix = f"shared_{next(self.shared)}_"
+        temporaries = sympy.numbered_symbols(prefix, cls=sympy.Symbol, real=True)
+        replacements, reduced = sympy.cse([s.expression for s in statements],
+                                          symbols=temporaries, order="canonical")
+        temporary = dict(replacements)
+        order = {symbol: k for k, (symbol, _) in enumerate(replacements)}
+        used: set = set()
+        for _, expression in replacements:
+            used |= expression.free_symbols
+        for expression in reduced:
+            used |= expression.free_symbols
+        emitted: set = set()
+        lines: list[str] = []
+        reduced_iter = iter(reduced)
+
+        def needed(expression, out):
+            for item in sorted(expression.free_symbols, key=lambda s: order.get(s, -1)):
+                if item in temporary and item not in emitted and item not in out:
+                    needed(temporary[item], out)
+                    out.append(item)
+
+        for item in items:
+            if not isinstance(item, Statement):
+                lines.extend(item[0])
+                used |= item[1]
+                continue
+            expression = next(reduced_iter)
+            shared: list = []
+            needed(expression, shared)
+            for symbol in shared:
+                lines.append(f"{indent}{self.names[symbol]} = {self.print(temporary[symbol])}")
+                emitted.add(symbol)
+            if item.comment:
+                lines.append(f"{indent}# {item.comment}")
+            lines.append(f"{indent}{self.names[item.target]} = {self.print(expression)}")
+        return lines, used
+
+    # ------------------------------------------------------------ the steps
+    def primal(self, for_jacobian: bool, indent: str = "    ") -> tuple[list, dict]:
+        """The evaluation sequence; with for_jacobian, interleaved with derivatives."""
+        items: list = []
+        gradients = {s.symbol: {k: sympy.Integer(1)} for k, s in enumerate(self.states)}
+        seed_names = {k: s.name for k, s in enumerate(self.states)}
+        for step in self.reduced.steps:
+            if isinstance(step, Assignment):
+                statement = Statement(step.target, step.expression, self.comment(step.origin))
+                items.append(statement)
+                if for_jacobian:
+                    items.extend(propagate(statement, gradients, seed_names))
+            else:
+                items.extend(self.implicit(step, indent, for_jacobian, gradients, seed_names))
+        return items, gradients
+
+    def implicit(self, block: ImplicitBlock, indent, for_jacobian, gradients, seed_names):
+        """Raw lines solving one torn block, then (for the Jacobian) dT/dx."""
+        n = len(block.tearing)
+        kind = "linear" if block.linear else "nonlinear"
+        tears = [self.names[t] for t in block.tearing]
+        lines = [f"{indent}# {kind} algebraic loop in {', '.join(str(t) for t in block.tearing)}"
+                 f" (torn: {len(block.inner)} explicit, {n} residual)"]
+        for _, origin in block.residuals:
+            lines.append(f"{indent}#   residual: {self.comment(origin)}")
+        inner_statements = [Statement(a.target, a.expression, self.comment(a.origin))
+                            for a in block.inner]
+        seeds = {t: {k: sympy.Integer(1)} for k, t in enumerate(block.tearing)}
+        tear_names = {k: str(t) for k, t in enumerate(block.tearing)}
+        block_gradients = dict(seeds)
+        inner_with_slopes = []
+        for statement in inner_statements:
+            inner_with_slopes.append(statement)
+            inner_with_slopes.extend(propagate(statement, block_gradients, tear_names))
+        residual_statements = []
+        slope_entries = {}
+        for i, (residual, _) in enumerate(block.residuals):
+            target = sympy.Symbol(f"residual_{i}", real=True)
+            statement = Statement(target, residual)
+            residual_statements.append(statement)
+            residual_statements.extend(propagate(statement, block_gradients, tear_names))
+            for j in range(n):
+                slope_entries[(i, j)] = block_gradients[target].get(j, sympy.Integer(0))
+        inner = indent + "    "
+        used: set = set()
+        read_guess = []
+        for k, tear in enumerate(block.tearing):
+            if block.linear:
+                read_guess.append(f"{indent}{tears[k]} = 0.0")
+            else:
+                read_guess.append(f"{indent}{tears[k]} = w[{self.work_slots[tear]}]")
+        lines += read_guess
+        iterations = 1 if block.linear else NEWTON_ITERATIONS
+        lines.append(f"{indent}for iteration in range({iterations}):")
+        loop_lines, loop_used = self.raw(inner_with_slopes + residual_statements, inner)
+        lines += loop_lines
+        used |= loop_used
+        if n == 1:
+            slope = self.print(slope_entries[(0, 0)])
+            lines.append(f"{inner}slope = {slope}")
+            lines.append(f"{inner}step = residual_0 / slope")
+            lines.append(f"{inner}{tears[0]} = {tears[0]} - step")
+            converged = f"abs(step) <= {NEWTON_TOLERANCE!r} * (abs({tears[0]}) + " \
+                        f"{block.nominals[0]!r})"
+        else:
+            lines.append(f"{inner}residual = np.empty({n})")
+            for i in range(n):
+                lines.append(f"{inner}residual[{i}] = residual_{i}")
+            lines.append(f"{inner}slope = np.empty(({n}, {n}))")
+            for (i, j), entry in sorted(slope_entries.items()):
+                lines.append(f"{inner}slope[{i}, {j}] = {self.print(entry)}")
+            lines.append(f"{inner}step = np.linalg.solve(slope, residual)")
+            for k in range(n):
+                lines.append(f"{inner}{tears[k]} = {tears[k]} - step[{k}]")
+            scale = " + ".join(f"abs({t})" for t in tears)
+            converged = f"np.max(np.abs(step)) <= {NEWTON_TOLERANCE!r} * ({scale} + 1.0)"
+        for entry in slope_entries.values():
+            used |= entry.free_symbols
+        if not block.linear:
+            lines.append(f"{inner}if {converged}:")
+            lines.append(f"{inner}    break")
+            lines.append(f"{indent}else:")
+            names = ", ".join(str(t) for t in block.tearing)
+            lines.append(f"{indent}    raise ArithmeticError(\"nonlinear loop in {names} did not "
+                         f"converge in {NEWTON_ITERATIONS} Newton steps\")")
+            for k, tear in enumerate(block.tearing):
+                lines.append(f"{indent}w[{self.work_slots[tear]}] = {tears[k]}")
+        final_lines, final_used = self.raw(inner_statements, indent)
+        lines += final_lines
+        used |= final_used | set(block.tearing)
+        items = [(lines, used)]
+        if for_jacobian:
+            items.extend(self.implicit_derivatives(block, gradients, seed_names, slope_entries,
+                                                   indent))
+        return items
+
+    def implicit_derivatives(self, block, gradients, seed_names, slope_entries, indent):
+        """dT/dx = -(dR/dT)^-1 dR/dx|T, then the inner assignments' derivatives."""
+        n = len(block.tearing)
+        fixed = dict(gradients)
+        for tear in block.tearing:
+            fixed[tear] = {}
+        items: list = []
+        for assignment in block.inner:
+            items.extend(propagate(Statement(assignment.target, assignment.expression), fixed,
+                                   seed_names))
+        residual_gradients = []
+        for i, (residual, _) in enumerate(block.residuals):
+            target = sympy.Symbol(f"residual_{i}", real=True)
+            items.extend(propagate(Statement(target, residual), fixed, seed_names))
+            residual_gradients.append(fixed[target])
+        columns = sorted({key for g in residual_gradients for key in g})
+        lines = []
+        used: set = set()
+        tear_gradients = {tear: {} for tear in block.tearing}
+        if n == 1:
+            slope = slope_entries[(0, 0)]
+            lines.append(f"{indent}slope = {self.print(slope)}")
+            used |= slope.free_symbols
+            (tear,) = block.tearing
+            for key in columns:
+                symbol = sympy.Symbol(f"d({tear})/d({seed_names[key]})", real=True)
+                value = residual_gradients[0].get(key, sympy.Integer(0))
+                lines.append(f"{indent}{self.names[symbol]} = -({self.print(value)}) / slope")
+                used |= value.free_symbols
+                tear_gradients[tear][key] = symbol
+        else:
+            lines.append(f"{indent}slope = np.empty(({n}, {n}))")
+            for (i, j), entry in sorted(slope_entries.items()):
+                lines.append(f"{indent}slope[{i}, {j}] = {self.print(entry)}")
+                used |= entry.free_symbols
+            lines.append(f"{indent}block_rhs = np.zeros(({n}, {max(len(columns), 1)}))")
+            for c, key in enumerate(columns):
+                for i in range(n):
+                    value = residual_gradients[i].get(key, sympy.Integer(0))
+                    if value != 0:
+                        lines.append(f"{indent}block_rhs[{i}, {c}] = -({self.print(value)})")
+                        used |= value.free_symbols
+            lines.append(f"{indent}block_solution = np.linalg.solve(slope, block_rhs)")
+            for k, tear in enumerate(block.tearing):
+                for c, key in enumerate(columns):
+                    symbol = sympy.Symbol(f"d({tear})/d({seed_names[key]})", real=True)
+                    lines.append(f"{indent}{self.names[symbol]} = block_solution[{k}, {c}]")
+                    tear_gradients[tear][key] = symbol
+        items.append((lines, used))
+        gradients.update(tear_gradients)
+        for assignment in block.inner:
+            items.extend(propagate(Statement(assignment.target, assignment.expression),
+                                   gradients, seed_names))
+        return items
+
+    def raw(self, statements: list, indent: str):
+        """Statements printed as they are (inside loops; no shared subexpressions)."""
+        lines, used = [], set()
+        for statement in statements:
+            if statement.comment:
+                lines.append(f"{indent}# {statement.comment}")
+            lines.append(f"{indent}{self.names[statement.target]} = "
+                         f"{self.print(statement.expression)}")
+            used |= statement.expression.free_symbols
+        return lines, used
+
+    # ------------------------------------------------------------- functions
+    def function(self, signature: str, doc: str, items: list, tail: list[str]) -> list[str]:
+        body, used = self.body(items, "    ")
+        tail_used = set()
+        for symbol in list(self.names):
+            name = self.names[symbol]
+            if any(_mentions(line, name) for line in tail):
+                tail_used.add(symbol)
+        head = self.unpack(used | tail_used, "    ")
+        return [f"def {signature}:", f'    """{doc}"""'] + head + body + tail
+
+    def derivatives_function(self):
+        items, _ = self.primal(for_jacobian=False)
+        n = len(self.states)
+        tail = [f"    dx = np.empty({n})"]
+        for k, state in enumerate(self.states):
+            tail.append(f"    dx[{k}] = {self.names[state.derivative]}  # der({state.name})")
+        tail.append("    return dx")
+        return self.function("derivatives(t, x, p, w)",
+                             "Time derivatives of the states, in STATE_NAMES order.", items, tail)
+
+    def jacobian_function(self):
+        items, gradients = self.primal(for_jacobian=True)
+        n = len(self.states)
+        tail = [f"    jac = np.zeros(({n}, {n}))"]
+        sparsity = []
+        for row, state in enumerate(self.states):
+            for column, value in sorted(gradients.get(state.derivative, {}).items()):
+                if value == 0:
+                    continue
+                sparsity.append((row, column))
+                tail.append(f"    jac[{row}, {column}] = {self.print(value)}  "
+                            f"# d der({state.name}) / d {self.states[column].name}")
+        tail.append("    return jac")
+        return self.function("jacobian(t, x, p, w)",
+                             "Exact Jacobian d(derivatives)/dx, from symbolic forward mode.",
+                             items, tail), tuple(sparsity)
+
+    def outputs_function(self, output_names):
+        items, _ = self.primal(for_jacobian=False)
+        tail = [f"    y = np.empty({len(output_names)})"]
+        for k, name in enumerate(output_names):
+            tail.append(f"    y[{k}] = {self.names[sympy.Symbol(name, real=True)]}  # {name}")
+        tail.append("    return y")
+        return self.function("outputs(t, x, p, w)",
+                             "Every observable, in OUTPUT_NAMES order.", items, tail)
+
+    def parameters_function(self):
+        lines = ["def derived_parameters(p):",
+                 '    """Fills in the parameters bound to expressions of others (in place)."""']
+        bound = [q for q in self.reduced.parameters if q.binding is not None]
+        for parameter in bound:
+            k = self.parameter_index[parameter.symbol]
+            expression = parameter.binding.xreplace(
+                {s: sympy.Symbol(f"__p{self.parameter_index[s]}", real=True)
+                 for s in parameter.binding.free_symbols})
+            text = self._print_with_vector(expression, "p")
+            lines.append(f"    # {parameter.name} = {parameter.binding}  "
+                         f"[{self.describe_file(parameter.location.file)}"
+                         f"{':' + str(parameter.location.line) if parameter.location.line else ''}]")
+            lines.append(f"    p[{k}] = {text}")
+        lines.append("    return p")
+        return lines
+
+    def _print_with_vector(self, expression, vector: str) -> str:
+        names = {s: f"{vector}[{str(s)[3:]}]" for s in expression.free_symbols}
+        return ScalarPrinter(names).doprint(expression)
+
+    def initial_function(self):
+        lines = ["def initial_state(p):", '    """The start vector, from the start values."""',
+                 f"    x = np.zeros({len(self.states)})"]
+        for k, state in enumerate(self.states):
+            if state.start is None:
+                lines.append(f"    # {state.name}: no start value declared, starts at 0")
+                continue
+            expression = state.start.xreplace(
+                {s: sympy.Symbol(f"__p{self.parameter_index[s]}", real=True)
+                 for s in state.start.free_symbols})
+            lines.append(f"    x[{k}] = {self._print_with_vector(expression, 'p')}  "
+                         f"# {state.name} start {state.start}")
+        lines.append("    return x")
+        return lines
+
+    def work_function(self):
+        lines = ["def initial_work(p):",
+                 '    """First Newton guesses of the nonlinear loops (their start values)."""',
+                 f"    w = np.zeros({max(len(self.work_slots), 1)})"]
+        guesses = {}
+        for step in self.reduced.steps:
+            if isinstance(step, ImplicitBlock) and not step.linear:
+                guesses.update(zip(step.tearing, step.guesses))
+        for tear, slot in self.work_slots.items():
+            guess = guesses[tear]
+            expression = guess.xreplace(
+                {s: sympy.Symbol(f"__p{self.parameter_index[s]}", real=True)
+                 for s in guess.free_symbols if s in self.parameter_index})
+            lines.append(f"    w[{slot}] = {self._print_with_vector(expression, 'p')}  # {tear}")
+        lines.append("    return w")
+        return lines
+
+
+def _mentions(line: str, name: str) -> bool:
+    return re.search(rf"(?<![\w.]){re.escape(name)}(?!\w)", line) is not None
+
+
+def generate(reduced: ReducedSystem, describe_file=None) -> GeneratedModel:
+    generator = Generator(reduced, describe_file)
+    flat = reduced.flat
+    state_names = tuple(s.name for s in reduced.states)
+    output_names = tuple(reduced.observables) + tuple(f"der({s})" for s in state_names)
+    parameter_names = tuple(p.name for p in reduced.parameters)
+    derivatives = generator.derivatives_function()
+    jacobian, sparsity = generator.jacobian_function()
+    outputs = generator.outputs_function(output_names)
+    header = [
+        f"# Generated by hydronet {_version} from {generator.describe_file(flat.file)}.",
+        f"# Model '{flat.name}': {len(state_names)} states, {len(reduced.observables)} algebraic "
+        f"variables, {len(parameter_names)} parameters.",
+        "# Each assignment names the component, equation and file:line it came from.",
+        "# Do not edit: regenerate with 'hydronet codegen <circuit file>'.",
+        "import math",
+        "",
+        "import numpy as np",
+        "",
+        f"STATE_NAMES = {state_names!r}",
+        f"PARAMETER_NAMES = {parameter_names!r}",
+        f"OUTPUT_NAMES = {output_names!r}",
+        f"JACOBIAN_SPARSITY = {tuple(sparsity)!r}",
+        "",
+    ]
+    sections = [generator.parameters_function(), generator.initial_function(),
+                generator.work_function(), derivatives, jacobian, outputs]
+    lines = header
+    for section in sections:
+        lines += ["", ""] + section
+    source = "\n".join(lines) + "\n"
+    digest = hashlib.sha256(source.encode()).hexdigest()
+    values = tuple(p.value if p.value is not None else float("nan") for p in reduced.parameters)
+    return GeneratedModel(
+        name=flat.name, source=source, source_hash=digest, state_names=state_names,
+        state_nominals=tuple(s.nominal for s in reduced.states), parameter_names=parameter_names,
+        parameter_values=values,
+        bound_parameters=tuple(p.name for p in reduced.parameters if p.binding is not None),
+        output_names=output_names, jacobian_sparsity=tuple(sparsity),
+        work_size=max(len(generator.work_slots), 1), reduced=reduced)

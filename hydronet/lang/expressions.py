@@ -1,0 +1,257 @@
+"""The safe expression parser: Python syntax, walked into sympy, nothing run.
+
+Equations and parameter expressions in hydronet files are parsed with
+``ast.parse`` and every node is checked against a whitelist before it becomes
+a sympy object. Nothing is evaluated by Python (no ``eval``, no ``sympify`` of
+raw text), names are only names, and literal arithmetic is bounded, so a
+stranger's file cannot run code or exhaust the machine (``9**9**9**9``).
+
+Names become real sympy Symbols whose name is the dotted path as written
+(``port.p``, ``piston[3].p``); later stages resolve them. ``der(x)`` becomes
+`Der`; ``fluid.rho(p)`` becomes an undefined function named ``fluid.rho``.
+"""
+from __future__ import annotations
+
+import ast
+import math
+
+import sympy
+
+from ..errors import ExpressionError, Location, did_you_mean
+
+MAX_TEXT = 20_000
+MAX_NODES = 5_000
+MAX_INTEGER = 10**15
+MAX_EXPONENT = 1_000
+
+TIME = sympy.Symbol("time", real=True)
+
+
+class Der(sympy.Function):
+    """der(x): the time derivative of x, resolved by the reduction stage."""
+
+    nargs = 1
+
+
+def _clip(x, lower, upper):
+    return sympy.Min(sympy.Max(x, lower), upper)
+
+
+FUNCTIONS = {
+    "sqrt": (1, sympy.sqrt), "exp": (1, sympy.exp), "log": (1, sympy.log),
+    "sin": (1, sympy.sin), "cos": (1, sympy.cos), "tan": (1, sympy.tan),
+    "asin": (1, sympy.asin), "acos": (1, sympy.acos), "atan": (1, sympy.atan),
+    "atan2": (2, sympy.atan2), "sinh": (1, sympy.sinh), "cosh": (1, sympy.cosh),
+    "tanh": (1, sympy.tanh), "abs": (1, sympy.Abs), "sign": (1, sympy.sign),
+    "floor": (1, sympy.floor), "mod": (2, sympy.Mod),
+    "min": (None, sympy.Min), "max": (None, sympy.Max), "clip": (3, _clip),
+    "der": (1, Der),
+}
+CONSTANTS = {"pi": sympy.pi, "time": TIME}
+
+
+def symbol(name: str) -> sympy.Symbol:
+    """The one sympy symbol hydronet uses for a (dotted) name."""
+    return sympy.Symbol(name, real=True)
+
+
+def _number(value) -> sympy.Expr:
+    if isinstance(value, bool):
+        return sympy.Integer(int(value))
+    if isinstance(value, int):
+        return sympy.Integer(value)
+    return sympy.Float(repr(float(value)))
+
+
+def _numeric_value(expr) -> float | None:
+    if expr.is_Number:
+        return float(expr)
+    return None
+
+
+class _Walker:
+    def __init__(self, text: str, location: Location | None, what: str):
+        self.text = text
+        self.location = location
+        self.what = what
+
+    def fail(self, message: str, fix: str | None = None):
+        raise ExpressionError(f"{message} in {self.what} '{self.text[:120]}'",
+                              location=self.location, fix=fix)
+
+    def name_of(self, node) -> str:
+        """Dotted name of a Name / Attribute / Subscript chain, e.g. piston[3].p."""
+        if isinstance(node, ast.Name):
+            if node.id.startswith("_"):
+                self.fail(f"names may not start with '_' ('{node.id}')")
+            return node.id
+        if isinstance(node, ast.Attribute):
+            if node.attr.startswith("_"):
+                self.fail(f"names may not start with '_' ('{node.attr}')")
+            return f"{self.name_of(node.value)}.{node.attr}"
+        if isinstance(node, ast.Subscript):
+            index = node.slice
+            if not (isinstance(index, ast.Constant) and type(index.value) is int and index.value >= 0):
+                self.fail("an array index must be a whole number like piston[3]")
+            return f"{self.name_of(node.value)}[{index.value}]"
+        self.fail(f"'{ast.unparse(node)}' is not a name")
+
+    def visit(self, node) -> sympy.Expr:
+        if isinstance(node, ast.Constant):
+            value = node.value
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                self.fail(f"only numbers are allowed as literals, not {value!r}")
+            if isinstance(value, int) and abs(value) > MAX_INTEGER:
+                self.fail(f"the integer literal {str(value)[:20]}... is too large",
+                          fix="write it as a float, e.g. 1e20")
+            if isinstance(value, float) and not math.isfinite(value):
+                self.fail("non-finite numbers are not allowed")
+            return _number(value)
+        if isinstance(node, ast.Name):
+            if node.id in CONSTANTS:
+                return CONSTANTS[node.id]
+            return symbol(self.name_of(node))
+        if isinstance(node, (ast.Attribute, ast.Subscript)):
+            return symbol(self.name_of(node))
+        if isinstance(node, ast.UnaryOp):
+            operand = self.visit(node.operand)
+            if isinstance(node.op, ast.USub):
+                return -operand
+            if isinstance(node.op, ast.UAdd):
+                return operand
+            if isinstance(node.op, ast.Not):
+                return sympy.Not(operand)
+            self.fail("the operator '~' is not allowed")
+        if isinstance(node, ast.BinOp):
+            return self.binary(node)
+        if isinstance(node, ast.BoolOp):
+            values = [self.visit(value) for value in node.values]
+            return sympy.And(*values) if isinstance(node.op, ast.And) else sympy.Or(*values)
+        if isinstance(node, ast.Compare):
+            return self.compare(node)
+        if isinstance(node, ast.IfExp):
+            condition = self.visit(node.test)
+            return sympy.Piecewise((self.visit(node.body), condition),
+                                   (self.visit(node.orelse), True))
+        if isinstance(node, ast.Call):
+            return self.call(node)
+        kind = type(node).__name__
+        self.fail(f"'{kind}' syntax is not allowed",
+                  fix="use numbers, names, + - * / **, comparisons, 'a if c else b' "
+                      "and the functions " + ", ".join(sorted(FUNCTIONS)))
+
+    def binary(self, node) -> sympy.Expr:
+        if isinstance(node.op, ast.BitXor):
+            self.fail("'^' is not a power here", fix="write powers with '**', e.g. d**2")
+        left, right = self.visit(node.left), self.visit(node.right)
+        op = node.op
+        if isinstance(op, ast.Add):
+            return left + right
+        if isinstance(op, ast.Sub):
+            return left - right
+        if isinstance(op, ast.Mult):
+            return left * right
+        if isinstance(op, ast.Div):
+            if right.is_zero:
+                self.fail("division by the literal zero")
+            return left / right
+        if isinstance(op, ast.Pow):
+            exponent = _numeric_value(right)
+            if exponent is not None and abs(exponent) > MAX_EXPONENT:
+                self.fail(f"the exponent {exponent:g} is too large (limit {MAX_EXPONENT})")
+            base = _numeric_value(left)
+            if base is not None and exponent is not None:
+                try:
+                    result = float(base) ** float(exponent)
+                except (OverflowError, ZeroDivisionError, ValueError):
+                    self.fail(f"{base:g}**{exponent:g} cannot be computed")
+                if isinstance(result, complex) or not math.isfinite(result) or abs(result) > 1e300:
+                    self.fail(f"{base:g}**{exponent:g} is out of range")
+            return left ** right
+        self.fail(f"the operator '{type(op).__name__}' is not allowed",
+                  fix="use + - * / ** only")
+
+    def compare(self, node) -> sympy.Expr:
+        operators = {ast.Lt: sympy.Lt, ast.LtE: sympy.Le, ast.Gt: sympy.Gt, ast.GtE: sympy.Ge}
+        terms = [self.visit(node.left)] + [self.visit(c) for c in node.comparators]
+        relations = []
+        for op, left, right in zip(node.ops, terms, terms[1:]):
+            if type(op) not in operators:
+                self.fail("only <, <=, >, >= compare values here ('==' separates the two "
+                          "sides of an equation)")
+            relations.append(operators[type(op)](left, right))
+        return relations[0] if len(relations) == 1 else sympy.And(*relations)
+
+    def call(self, node) -> sympy.Expr:
+        if node.keywords:
+            self.fail("keyword arguments are not allowed")
+        if any(isinstance(arg, ast.Starred) for arg in node.args):
+            self.fail("'*' arguments are not allowed")
+        if isinstance(node.func, ast.Attribute):
+            name = self.name_of(node.func)
+            if not name.startswith("fluid.") or name.count(".") != 1:
+                self.fail(f"'{name}(...)' is not a function hydronet knows",
+                          fix="call a fluid property as fluid.name(p), or a built-in function")
+            arguments = [self.visit(arg) for arg in node.args]
+            return sympy.Function(name, real=True)(*arguments)
+        if not isinstance(node.func, ast.Name):
+            self.fail("only named functions can be called")
+        name = node.func.id
+        if name not in FUNCTIONS:
+            self.fail(f"unknown function '{name}'." + did_you_mean(name, FUNCTIONS),
+                      fix="use one of " + ", ".join(sorted(FUNCTIONS)))
+        arity, function = FUNCTIONS[name]
+        arguments = [self.visit(arg) for arg in node.args]
+        if arity is None and len(arguments) < 2:
+            self.fail(f"{name}() needs at least two arguments")
+        if arity is not None and len(arguments) != arity:
+            self.fail(f"{name}() takes {arity} argument{'s' if arity > 1 else ''}, "
+                      f"got {len(arguments)}")
+        return function(*arguments)
+
+
+def _parse(text: str, location: Location | None, what: str) -> ast.AST:
+    if not isinstance(text, str):
+        raise ExpressionError(f"{what} must be text, got {type(text).__name__}", location=location)
+    if len(text) > MAX_TEXT:
+        raise ExpressionError(f"{what} is longer than {MAX_TEXT} characters", location=location,
+                              fix="split it with intermediate variables")
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except SyntaxError as error:
+        raise ExpressionError(f"{what} '{text[:120]}' is not valid: {error.msg}",
+                              location=location,
+                              fix="check the brackets and operators") from None
+    except (RecursionError, MemoryError, ValueError):
+        raise ExpressionError(f"{what} is nested too deeply", location=location) from None
+    if sum(1 for _ in ast.walk(tree)) > MAX_NODES:
+        raise ExpressionError(f"{what} has more than {MAX_NODES} terms", location=location,
+                              fix="split it with intermediate variables")
+    return tree.body
+
+
+def parse_expression(text, location: Location | None = None,
+                     what: str = "expression") -> sympy.Expr:
+    """A sympy expression from whitelisted Python syntax."""
+    if isinstance(text, (int, float)) and not isinstance(text, bool):
+        return _number(text)
+    body = _parse(text, location, what)
+    walker = _Walker(text, location, what)
+    try:
+        return walker.visit(body)
+    except RecursionError:
+        raise ExpressionError(f"{what} is nested too deeply", location=location) from None
+
+
+def parse_equation(text, location: Location | None = None) -> sympy.Expr:
+    """The residual lhs - rhs of an equation written 'lhs == rhs'."""
+    body = _parse(text, location, "equation")
+    walker = _Walker(text, location, "equation")
+    if not (isinstance(body, ast.Compare) and len(body.ops) == 1
+            and isinstance(body.ops[0], ast.Eq)):
+        raise ExpressionError(f"the equation '{str(text)[:120]}' needs exactly one '=='",
+                              location=location, fix="write it as 'left == right'")
+    try:
+        return walker.visit(body.left) - walker.visit(body.comparators[0])
+    except RecursionError:
+        raise ExpressionError("equation is nested too deeply", location=location) from None

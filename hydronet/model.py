@@ -1,0 +1,183 @@
+"""The public API: load a circuit, compile it, simulate it.
+
+    model = hydronet.load("circuits/examples/orifice_discharge.yaml")
+    print(model.flat)                      # the flat equations
+    compiled = model.compile()
+    print(compiled.reduced)                # the reduced system
+    print(compiled.source)                 # the generated module
+    result = compiled.simulate(t_end=0.2, params={"chamber.V": "1 L"})
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .codegen import GeneratedModel, generate
+from .errors import Location, ParameterError, SimulationError, did_you_mean
+from .lang.library import Library, builtin_library
+from .network import FlatSystem, flatten
+from .reduce import ReducedSystem, reduce_system
+from .results import Result
+from .solve import default_backend, get_backend
+from .units import to_si
+
+
+def load(path, overrides: dict | None = None, library_paths=()) -> "Model":
+    """Parse, validate and flatten a circuit file.
+
+    overrides: {"instance.parameter": value} applied before flattening (values
+    are numbers in SI or quantity text such as "150 bar"); library_paths: extra
+    library folders searched before the circuit's folder and HYDRONET_PATH.
+    """
+    path = Path(path)
+    library = Library(library_paths, circuit_folder=path.parent)
+    definition = library.load_file(path, path.stem)
+    flat = flatten(definition, library, overrides)
+    return Model(path, library, flat)
+
+
+class Model:
+    """A parsed, validated and flattened circuit."""
+
+    def __init__(self, path: Path, library: Library, flat: FlatSystem):
+        self.path = path
+        self.library = library
+        self.flat = flat
+
+    def describe_file(self, file) -> str:
+        """A file name for messages and generated code, independent of the machine."""
+        if not file:
+            return "?"
+        file_path = Path(file)
+        try:
+            return "components/" + file_path.resolve().relative_to(builtin_library()).as_posix()
+        except ValueError:
+            pass
+        try:
+            return file_path.resolve().relative_to(self.path.resolve().parent).as_posix()
+        except ValueError:
+            return file_path.name
+
+    def reduce(self) -> ReducedSystem:
+        return reduce_system(self.flat)
+
+    def compile(self, backend: str | None = None) -> "CompiledModel":
+        reduced = self.reduce()
+        generated = generate(reduced, self.describe_file)
+        return CompiledModel(self, reduced, generated, backend or default_backend())
+
+
+class CompiledModel:
+    """A reduced, generated and loaded model, ready to simulate many times."""
+
+    def __init__(self, model: Model, reduced: ReducedSystem, generated: GeneratedModel,
+                 backend: str):
+        self.model = model
+        self.reduced = reduced
+        self.generated = generated
+        self.backend_name = backend
+        self.backend = get_backend(backend)(generated)
+        self._parameter_index = {name: k for k, name in enumerate(generated.parameter_names)}
+
+    @property
+    def source(self) -> str:
+        return self.generated.source
+
+    @property
+    def state_names(self) -> tuple:
+        return self.generated.state_names
+
+    def parameter_vector(self, params: dict | None = None) -> np.ndarray:
+        """The full parameter vector with run-time overrides applied and bound
+        parameters derived from them."""
+        values = np.array(self.generated.parameter_values, dtype=float)
+        flat = self.model.flat
+        for name, value in (params or {}).items():
+            if name not in self._parameter_index:
+                raise ParameterError(f"there is no parameter '{name}'."
+                                     + did_you_mean(name, self._parameter_index),
+                                     location=Location(flat.file),
+                                     fix="'hydronet check FILE' lists the parameters")
+            parameter = flat.parameters[name]
+            if parameter.binding is not None:
+                raise ParameterError(
+                    f"'{name}' is computed from other parameters ({parameter.binding})",
+                    location=parameter.location,
+                    fix="set the parameters it is computed from, or pass it as an override "
+                        "to hydronet.load() (which makes it free; that recompiles)")
+            if parameter.structural:
+                raise ParameterError(f"'{name}' changes the structure of the model",
+                                     location=parameter.location,
+                                     fix="pass it as an override to hydronet.load()")
+            number = to_si(value, parameter.unit, location=Location("params"), name=name)
+            if not np.isfinite(number):
+                raise ParameterError(f"parameter '{name}' must be finite, got {value!r}",
+                                     location=Location("params"))
+            from .network.flatten import Flattener
+            Flattener._check_range(name, number, parameter, Location("params"), "")
+            values[self._parameter_index[name]] = number
+        self.backend.derived_parameters(values)
+        bad = [self.generated.parameter_names[k] for k in np.flatnonzero(~np.isfinite(values))]
+        if bad:
+            raise ParameterError(f"parameter '{bad[0]}' evaluates to {values[self._parameter_index[bad[0]]]}",
+                                 location=flat.parameters[bad[0]].location,
+                                 fix="check the expression it is computed from")
+        return values
+
+    def simulate(self, t_end=None, rtol=None, atol=None, method=None, params=None,
+                 t_start=None, max_step=None, output_interval=None, x0=None) -> Result:
+        settings = self.model.flat.simulation
+        t_start = settings.t_start if t_start is None else _seconds(t_start, "t_start")
+        t_end = settings.t_end if t_end is None else _seconds(t_end, "t_end")
+        rtol = settings.rtol if rtol is None else float(rtol)
+        atol = settings.atol if atol is None else float(atol)
+        method = method or settings.method
+        max_step = settings.max_step if max_step is None else _seconds(max_step, "max_step")
+        interval = (settings.output_interval if output_interval is None
+                    else _seconds(output_interval, "output_interval"))
+        if t_end <= t_start:
+            raise ParameterError(f"t_end ({t_end:g} s) must be after t_start ({t_start:g} s)",
+                                 location=Location(self.model.flat.file))
+        p = self.parameter_vector(params)
+        x = self.backend.initial_state(p) if x0 is None else np.asarray(x0, dtype=float)
+        w = self.backend.initial_work(p)
+        output_times = None
+        if interval:
+            count = int(np.floor((t_end - t_start) / interval + 1e-9)) + 1
+            output_times = t_start + interval * np.arange(count)
+            if output_times[-1] < t_end - 1e-12 * max(1.0, abs(t_end)):
+                output_times = np.append(output_times, t_end)
+        # Absolute tolerance per state, scaled by its nominal magnitude (1e5 for pressures).
+        atol_vector = atol * np.array(self.generated.state_nominals, dtype=float)
+        t, X, statistics, failure = self.backend.integrate(
+            p, x, w, t_start, t_end, method, rtol, atol_vector, max_step, output_times)
+        outputs = self.backend.evaluate_outputs(t, X, p, w)
+        result = Result(t=t, states=X, outputs=outputs, state_names=self.generated.state_names,
+                        output_names=self.generated.output_names, aliases=self.reduced.aliases,
+                        node_aliases=self.model.flat.node_aliases,
+                        parameters=dict(zip(self.generated.parameter_names, p.tolist())),
+                        statistics=statistics)
+        if failure is not None:
+            result.status, result.message = "failed", failure[2]
+            raise _failure(self, result, failure)
+        return result
+
+
+def _seconds(value, name) -> float:
+    return to_si(value, "s", location=Location("simulate()"), name=name)
+
+
+def _failure(compiled: CompiledModel, result: Result, failure) -> SimulationError:
+    t_failed, x_failed, message = failure
+    names = compiled.generated.state_names
+    nominals = np.array(compiled.generated.state_nominals)
+    x_failed = np.asarray(x_failed, dtype=float)
+    size = np.where(np.isfinite(x_failed), np.abs(x_failed) / nominals, np.inf)
+    worst = [(names[k], float(x_failed[k])) for k in np.argsort(-size)[:5]]
+    return SimulationError(
+        f"the solver stopped at t = {t_failed:.6g} s: {message}",
+        t_reached=float(result.t[-1]), worst_states=worst, partial=result,
+        location=Location(compiled.model.flat.file),
+        fix="the partial result is in error.partial; look at the states above, check the "
+            "parameters and start values, or try a smaller max_step or another method")

@@ -1,0 +1,156 @@
+"""The reduce stage: FlatSystem -> ReducedSystem.
+
+der() expansion, alias elimination, matching, BLT ordering, and the solution
+of each block (symbolic where possible, torn and numeric otherwise).
+"""
+from __future__ import annotations
+
+import warnings
+
+import networkx as nx
+import sympy
+
+from ..errors import HighIndexWarning, StructureError
+from ..network.flat import FlatSystem
+from .aliases import eliminate_aliases
+from .blocks import closed_form, solve_block
+from .derivatives import expand_derivatives
+from .reduced import (Assignment, ImplicitBlock, ReducedSystem, State, Statistics,
+                      der_symbol)
+from .structure import blocks, match
+
+__all__ = ["reduce_system", "ReducedSystem", "Assignment", "ImplicitBlock", "State"]
+
+
+def _ordered_parameters(flat: FlatSystem) -> list:
+    """Free parameters first (declaration order), then bound ones in dependency order."""
+    free = [p for p in flat.parameters.values() if p.binding is None]
+    graph = nx.DiGraph()
+    bound = [p for p in flat.parameters.values() if p.binding is not None]
+    order = {p.name: k for k, p in enumerate(flat.parameters.values())}
+    for parameter in bound:
+        graph.add_node(parameter.name)
+        for item in parameter.binding.free_symbols:
+            if flat.parameters[str(item)].binding is not None:
+                graph.add_edge(str(item), parameter.name)
+    names = nx.lexicographical_topological_sort(graph, key=lambda n: order[n])
+    return free + [flat.parameters[name] for name in names]
+
+
+def reduce_system(flat: FlatSystem) -> ReducedSystem:
+    residuals, differentiated = expand_derivatives(flat)
+    kept, aliases, state_names, groups = eliminate_aliases(flat, residuals, differentiated)
+    states = []
+    for name in state_names:
+        variable = flat.variables[name]
+        start = variable.start
+        if start is None:  # take a start value declared on one of its aliases
+            for member in groups.get(name, []):
+                if flat.variables[member].start is not None:
+                    sign = aliases[member][0]
+                    start = sign * flat.variables[member].start
+                    break
+        states.append(State(name, variable.unit, start, variable.nominal, variable.doc))
+    state_set = set(state_names)
+    algebraic = [name for name in flat.variables if name not in aliases and name not in state_set]
+    unknowns = ([der_symbol(name) for name in state_names]
+                + [sympy.Symbol(name, real=True) for name in algebraic])
+
+    def display(unknown):
+        return str(unknown)
+
+    def origin_of(unknown):
+        name = str(unknown)
+        if name.startswith("der("):
+            name = name[4:-1]
+        return flat.variables[name].origin
+
+    instance_groups = {name: groups.get(name, [name]) for name in state_names}
+    _check_joined_states(flat, instance_groups, set(differentiated))
+    context = {
+        "states": state_names, "display": display, "origin_of": origin_of,
+        "state_groups": instance_groups, "differentiated": set(differentiated),
+        "instance_of": lambda name: flat.variables[name].origin.instance or "<circuit>",
+    }
+    _check_constraints(kept, unknowns, context)
+    assigned, incidence = match(kept, unknowns, context)
+    guesses = {name: v.start for name, v in flat.variables.items() if v.start is not None}
+    nominals = {name: v.nominal for name, v in flat.variables.items()}
+    steps = []
+    statistics = Statistics(variables=len(flat.variables), equations=len(flat.equations),
+                            aliases_removed=len(aliases), states=len(states),
+                            algebraic=len(algebraic))
+    for block in blocks(kept, assigned, incidence):
+        statistics.blocks += 1
+        statistics.block_sizes.append(len(block))
+        for step in solve_block(block, kept, assigned, guesses, nominals):
+            if isinstance(step, ImplicitBlock):
+                statistics.implicit_blocks += 1
+                if step.linear and len(step.tearing) == 1:
+                    steps.append(closed_form(step))
+                    steps.extend(step.inner)
+                    continue
+                if not step.linear:
+                    statistics.nonlinear_blocks += 1
+            steps.append(step)
+    observables = list(algebraic)
+    return ReducedSystem(flat=flat, states=states, parameters=_ordered_parameters(flat),
+                         steps=steps, aliases=aliases, observables=observables,
+                         statistics=statistics)
+
+
+def _check_constraints(kept, unknowns, context) -> None:
+    """An equation with no unknown left relates only states and parameters: high index."""
+    unknown_set = set(unknowns)
+    for residual, origin in kept:
+        if residual == 0:
+            raise StructureError("this equation became 0 = 0 after removing aliases: it "
+                                 "repeats what other equations say", location=origin.location,
+                                 instance=origin.instance, fix="remove the redundant equation")
+        if not any(s in unknown_set for s in residual.free_symbols):
+            involved = sorted(str(s) for s in residual.free_symbols if str(s) in
+                              context["differentiated"] or str(s) in context["states"])
+            hint = _hint(context)
+            raise StructureError(
+                f"equation '{origin.item}' constrains only states and parameters "
+                f"({', '.join(involved) or 'none'}): a high-index system",
+                location=origin.location, instance=origin.instance,
+                fix=hint or "a state must not be fixed by an algebraic equation; remove the "
+                            "der() of one of these variables or the constraint")
+
+
+def _check_joined_states(flat: FlatSystem, groups: dict, differentiated: set) -> None:
+    """Two parts whose states are joined with nothing between them (a high-index
+    system, e.g. two volumes connected directly). Their states are exactly equal, so
+    hydronet keeps one state for both (what index reduction would do); it says so,
+    and refuses when their start values disagree, since no solution starts there."""
+    values = flat.parameter_values()
+    for state, members in groups.items():
+        joined = [m for m in members if m in differentiated]
+        instances = sorted({flat.variables[m].origin.instance or "<circuit>" for m in joined})
+        if len(instances) < 2:
+            continue
+        starts = {}
+        for name in joined:
+            start = flat.variables[name].start
+            if start is not None:
+                starts[name] = float(start.xreplace(values))
+        described = ", ".join(f"{name} = {value:.6g}" for name, value in starts.items())
+        if starts and max(starts.values()) - min(starts.values()) > 1e-9 * max(
+                1.0, max(abs(v) for v in starts.values())):
+            origin = flat.variables[joined[1]].origin
+            raise StructureError(
+                f"high-index system: {' and '.join(instances)} are joined directly, so their "
+                f"states {', '.join(joined)} are forced equal, but they start at different "
+                f"values ({described})", location=origin.location, instance=origin.instance,
+                fix="put a resistance (an orifice or a pipe) between them, or give them the "
+                    "same start value")
+        warnings.warn(HighIndexWarning(
+            f"{' and '.join(instances)} are joined directly (no resistance between them); "
+            f"their states {', '.join(joined)} are equal, so hydronet keeps one state for "
+            "them. Put an orifice between them if they should differ."), stacklevel=2)
+
+
+def _hint(context):
+    from .structure import _high_index_hint
+    return _high_index_hint(None, None, context)
