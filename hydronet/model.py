@@ -114,8 +114,7 @@ class CompiledModel:
             if not np.isfinite(number):
                 raise ParameterError(f"parameter '{name}' must be finite, got {value!r}",
                                      location=Location("params"))
-            from .network.flatten import Flattener
-            Flattener._check_range(name, number, parameter, Location("params"), "")
+            _check_range(parameter, number)
             values[self._parameter_index[name]] = number
         self.backend.derived_parameters(values)
         bad = [self.generated.parameter_names[k] for k in np.flatnonzero(~np.isfinite(values))]
@@ -162,6 +161,15 @@ class CompiledModel:
             result.status, result.message = "failed", failure[2]
             raise _failure(self, result, failure)
         return result
+
+
+def _check_range(parameter, value: float) -> None:
+    low, high = parameter.minimum, parameter.maximum
+    if (low is not None and value < low) or (high is not None and value > high):
+        bounds = f"[{'-inf' if low is None else f'{low:g}'}, {'inf' if high is None else f'{high:g}'}]"
+        raise ParameterError(f"parameter '{parameter.name}' = {value:g} is outside its range "
+                             f"{bounds} [{parameter.unit or '1'}]", location=Location("params"),
+                             fix=f"give a value inside the range ({parameter.doc})")
 
 
 def _seconds(value, name) -> float:

@@ -40,6 +40,7 @@ def _ordered_parameters(flat: FlatSystem) -> list:
 def reduce_system(flat: FlatSystem) -> ReducedSystem:
     residuals, differentiated = expand_derivatives(flat)
     kept, aliases, state_names, groups = eliminate_aliases(flat, residuals, differentiated)
+    kept, state_names, demoted = _demote_port_states(flat, kept, state_names)
     states = []
     for name in state_names:
         variable = flat.variables[name]
@@ -54,6 +55,7 @@ def reduce_system(flat: FlatSystem) -> ReducedSystem:
     state_set = set(state_names)
     algebraic = [name for name in flat.variables if name not in aliases and name not in state_set]
     unknowns = ([der_symbol(name) for name in state_names]
+                + [der_symbol(name) for name in demoted]
                 + [sympy.Symbol(name, real=True) for name in algebraic])
 
     def display(unknown):
@@ -71,6 +73,7 @@ def reduce_system(flat: FlatSystem) -> ReducedSystem:
         "states": state_names, "display": display, "origin_of": origin_of,
         "state_groups": instance_groups, "differentiated": set(differentiated),
         "instance_of": lambda name: flat.variables[name].origin.instance or "<circuit>",
+        "is_declared": lambda name: flat.variables[name].kind == "variable",
     }
     _check_constraints(kept, unknowns, context)
     assigned, incidence = match(kept, unknowns, context)
@@ -97,6 +100,54 @@ def reduce_system(flat: FlatSystem) -> ReducedSystem:
     return ReducedSystem(flat=flat, states=states, parameters=_ordered_parameters(flat),
                          steps=steps, aliases=aliases, observables=observables,
                          statistics=statistics)
+
+
+def _is_constraint(residual, unknown_set) -> bool:
+    return not any(s in unknown_set for s in residual.free_symbols)
+
+
+def _demote_port_states(flat: FlatSystem, kept: list, state_names: list):
+    """Index reduction for der() of port variables (a damper's flange positions).
+
+    der() of a port variable makes it a state, but a port variable is often
+    fixed by the rest of the circuit: a Damper's flange joined to a Fixed
+    flange gives the constraint ``flange.s == s0`` on a 'state'. For each such
+    constraint g(states, parameters, time) = 0 on a state that is a port
+    variable (never one a component declared under 'variables:', whose
+    constraint stays a reported error), that state becomes algebraic, solved
+    from g, and its derivative (a 'dummy derivative') is solved from dg/dt = 0
+    by the chain rule. Returns (kept, remaining state names, demoted names).
+
+    (Fix: without this every Damper next to a Fixed, or between a Mass and a
+    Fixed, failed with "constrains only states and parameters".)
+    """
+    from dataclasses import replace
+    from ..lang.expressions import TIME
+    from .derivatives import differentiate
+    states = list(state_names)
+    demoted: list = []
+    algebraic = {sympy.Symbol(n, real=True) for n in flat.variables} - {
+        sympy.Symbol(n, real=True) for n in states}
+    while True:
+        unknown_set = ({der_symbol(n) for n in states + demoted} | algebraic)
+        for position, (residual, origin) in enumerate(kept):
+            if residual == 0 or not _is_constraint(residual, unknown_set):
+                continue
+            candidates = [n for n in states if sympy.Symbol(n, real=True) in residual.free_symbols
+                          and flat.variables[n].kind != "variable"]
+            if candidates:
+                break
+        else:
+            return kept, states, demoted
+        name = candidates[0]
+        states.remove(name)
+        demoted.append(name)
+        algebraic.add(sympy.Symbol(name, real=True))
+        rate = differentiate(residual, TIME)
+        for item in sorted(residual.free_symbols, key=str):
+            if str(item) in flat.variables:
+                rate += differentiate(residual, item) * der_symbol(str(item))
+        kept = kept + [(rate, replace(origin, item=f"d/dt of {origin.item}"))]
 
 
 def _check_constraints(kept, unknowns, context) -> None:
@@ -126,7 +177,11 @@ def _check_joined_states(flat: FlatSystem, groups: dict, differentiated: set) ->
     and refuses when their start values disagree, since no solution starts there."""
     values = flat.parameter_values()
     for state, members in groups.items():
-        joined = [m for m in members if m in differentiated]
+        # Only variables a component declares (a Volume's p) are storages; a
+        # port variable under der() (a Damper's flange position) is not, so a
+        # Damper on a Mass is not "two states joined" (fix: it was warned as one).
+        joined = [m for m in members if m in differentiated
+                  and flat.variables[m].kind == "variable"]
         instances = sorted({flat.variables[m].origin.instance or "<circuit>" for m in joined})
         if len(instances) < 2:
             continue

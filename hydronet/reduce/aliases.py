@@ -58,7 +58,8 @@ class _SignedUnionFind:
 
 
 def eliminate_aliases(flat: FlatSystem, residuals: list, differentiated: list):
-    """Returns (residuals kept with their origins, alias map, states)."""
+    """Returns (residuals kept with their origins, alias map, states, and
+    {representative: members of its alias set})."""
     variables = set(flat.variables)
     order = {name: k for k, name in enumerate(flat.variables)}
     union = _SignedUnionFind()
@@ -88,8 +89,14 @@ def eliminate_aliases(flat: FlatSystem, residuals: list, differentiated: list):
     aliases = {}
     replacements = {}
     states = []
+    groups = {}  # representative -> every member of its alias set
     for root, group in members.items():
         representative = min(group, key=rank)
+        # Keyed by the representative, not the union-find root: callers look a
+        # state's alias set up by the state's name (fix: keyed by root, the start
+        # value of an alias and the joined-states check were missed whenever the
+        # root was not the representative).
+        groups[representative] = group
         _, representative_sign = union.find(representative)
         if representative in differentiated_set:
             states.append(representative)
@@ -105,4 +112,4 @@ def eliminate_aliases(flat: FlatSystem, residuals: list, differentiated: list):
                 replacements[der_symbol(name)] = sign * der_symbol(representative)
     kept = [(residual.xreplace(replacements), origin) for residual, origin in kept]
     states.sort(key=lambda name: order[name])
-    return kept, aliases, states, members
+    return kept, aliases, states, groups

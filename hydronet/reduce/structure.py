@@ -88,7 +88,8 @@ def _high_index_hint(equations, suspects, context) -> str | None:
     """Name the parts when two capacitances (states) are joined with nothing between."""
     groups = context["state_groups"]
     for state, members in groups.items():
-        differentiated = [m for m in members if m in context["differentiated"]]
+        differentiated = [m for m in members if m in context["differentiated"]
+                          and context["is_declared"](m)]
         instances = sorted({context["instance_of"](m) for m in differentiated})
         if len(instances) >= 2:
             return (f"high-index system: {', '.join(instances)} each have their own state "

@@ -1,0 +1,188 @@
+"""The hydronet command line.
+
+    hydronet run FILE [--set inst.param=VALUE ...] [-o out.csv]
+    hydronet check FILE
+    hydronet codegen FILE [--stage flat|reduced|source]
+    hydronet components
+
+A mistake in a file or an argument exits with status 2 and one paragraph
+saying what, where and how to fix it; never a traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import warnings
+from pathlib import Path
+
+from .errors import HydronetError, HydronetWarning
+from .version import __version__
+
+
+def _overrides(pairs) -> dict:
+    overrides = {}
+    for pair in pairs or []:
+        if "=" not in pair:
+            raise HydronetError(f"--set '{pair}' is not NAME=VALUE",
+                                fix="write e.g. --set chamber.V=0.5L or --set tank.p='2 bar'")
+        name, value = pair.split("=", 1)
+        value = value.strip()
+        try:
+            number = float(value)
+            overrides[name.strip()] = number
+        except ValueError:
+            overrides[name.strip()] = value
+    return overrides
+
+
+def _load(args, **kwargs):
+    from .model import load
+    return load(args.file, overrides=_overrides(getattr(args, "set", None)),
+                library_paths=args.lib or (), **kwargs)
+
+
+def command_run(args) -> int:
+    model = _load(args)
+    compiled = model.compile(backend=args.backend)
+    result = compiled.simulate(t_end=args.t_end, method=args.method, rtol=args.rtol,
+                               atol=args.atol, max_step=args.max_step)
+    print(f"{model.flat.name}: {Path(args.file)}")
+    print(result.summary())
+    if args.output:
+        path = result.to_csv(args.output)
+        print(f"wrote {len(result.t)} rows to {path}")
+    return 0
+
+
+def command_check(args) -> int:
+    model = _load(args)
+    flat = model.flat
+    reduced = model.reduce()
+    s = reduced.statistics
+    free = [p for p in flat.parameters.values() if p.binding is None]
+    print(f"{flat.name}: {args.file}")
+    print(f"  {s.variables} variables, {s.equations} equations, {len(flat.parameters)} parameters "
+          f"({len(free)} free)")
+    print(f"  {s.aliases_removed} aliases removed; {s.states} states, {s.algebraic} algebraic")
+    print(f"  {s.blocks} blocks, largest {max(s.block_sizes, default=0)}; "
+          f"{s.implicit_blocks} algebraic loops ({s.nonlinear_blocks} nonlinear)")
+    print("states:")
+    for state in reduced.states:
+        print(f"  {state.name} [{state.unit or '1'}]  start {state.start}")
+    print("parameters:")
+    for parameter in flat.parameters.values():
+        value = (f"{parameter.value:.6g}" if parameter.value is not None
+                 else f"= {parameter.binding}")
+        doc = f"  {parameter.doc}" if parameter.doc else ""
+        print(f"  {parameter.name} = {value} [{parameter.unit or '1'}]{doc}")
+    print("ok: the model is well-formed (no simulation run)")
+    return 0
+
+
+def command_codegen(args) -> int:
+    model = _load(args)
+    if args.stage == "flat":
+        print(model.flat)
+        return 0
+    reduced = model.reduce()
+    if args.stage == "reduced":
+        print(reduced)
+        return 0
+    from .codegen import generate
+    print(generate(reduced, model.describe_file).source, end="")
+    return 0
+
+
+def command_components(args) -> int:
+    from .lang.library import Library
+    library = Library(args.lib or ())
+    for type_name in library.all_types():
+        definition = library.definition(type_name)
+        if definition.kind == "circuit":
+            continue
+        doc = definition.doc.split(". ")[0].strip().rstrip(".")
+        tag = " (partial)" if definition.partial else ""
+        print(f"{type_name}{tag}: {doc}")
+        if definition.ports:
+            ports = ", ".join(f"{p.name} ({p.domain})" for p in definition.ports.values())
+            print(f"    ports: {ports}")
+        for parameter in definition.parameters.values():
+            default = f" = {parameter.default}" if parameter.default is not None else ""
+            print(f"    {parameter.name} [{parameter.unit or '1'}]{default}  {parameter.doc}")
+        for function in definition.functions.values():
+            print(f"    {function.name}({', '.join(function.args)}) [{function.unit or '1'}]  "
+                  f"{function.doc}")
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    main = argparse.ArgumentParser(prog="hydronet", description="Simulate hydraulic networks "
+                                   "declared in YAML component and circuit files.")
+    main.add_argument("--version", action="version", version=f"hydronet {__version__}")
+    main.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
+    commands = main.add_subparsers(dest="command", required=True)
+
+    def with_file(name, help_text):
+        sub = commands.add_parser(name, help=help_text)
+        sub.add_argument("file", help="circuit file (YAML)")
+        sub.add_argument("--lib", action="append", metavar="DIR",
+                         help="extra library folder, searched first (repeatable)")
+        sub.add_argument("--set", action="append", metavar="NAME=VALUE",
+                         help="override a parameter before compiling, e.g. chamber.V='1 L'")
+        return sub
+
+    run = with_file("run", "simulate a circuit and print a summary")
+    run.add_argument("-o", "--output", help="write the result as CSV")
+    run.add_argument("--t-end", help="end time (e.g. 0.2 or '200 ms')")
+    run.add_argument("--method", choices=["BDF", "Radau", "LSODA"])
+    run.add_argument("--rtol", type=float)
+    run.add_argument("--atol", type=float)
+    run.add_argument("--max-step", help="largest solver step (e.g. '20 us')")
+    run.add_argument("--backend", default=None, help="solver backend (default: scipy)")
+    run.set_defaults(handler=command_run)
+
+    check = with_file("check", "parse and analyse a circuit without simulating")
+    check.set_defaults(handler=command_check)
+
+    codegen = with_file("codegen", "print the flat or reduced equations or the generated code")
+    codegen.add_argument("--stage", choices=["flat", "reduced", "source"], default="source")
+    codegen.set_defaults(handler=command_codegen)
+
+    components = commands.add_parser("components", help="list the part library")
+    components.add_argument("--lib", action="append", metavar="DIR")
+    components.set_defaults(handler=command_components)
+    return main
+
+
+def main(argv=None) -> int:
+    args = parser().parse_args(argv)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", HydronetWarning)
+        warnings.showwarning = _show_warning
+        try:
+            return args.handler(args)
+        except HydronetError as error:
+            print(f"hydronet: error: {error}", file=sys.stderr)
+            return 2
+        except BrokenPipeError:  # output piped into head, less, ...
+            sys.stdout = open(os.devnull, "w")
+            return 0
+        except KeyboardInterrupt:
+            print("hydronet: interrupted", file=sys.stderr)
+            return 130
+        except Exception as error:  # an internal error: a bug in hydronet, not the user's
+            if args.debug:
+                raise
+            print(f"hydronet: internal error ({type(error).__name__}: {error}). This is a bug "
+                  "in hydronet; rerun with --debug for the traceback and report it.",
+                  file=sys.stderr)
+            return 1
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"hydronet: warning: {message}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
