@@ -1,8 +1,9 @@
 schema_version: 1
 fluid: MixtureOil
 doc: >
-  Homogeneous mixture of a liquid and free (undissolved) gas, the oil model of
-  ../shared/PUMP_MODEL.md section 1 (seed Eq. 1-2). Isothermal, constant liquid
+  Oil with entrained free air, a homogeneous gas-liquid mixture whose density
+  and bulk modulus fall steeply below a few bar. This is the oil model of
+  ../shared/PUMP_MODEL.md section 1 (seed Eq. 1-2): isothermal, constant liquid
   bulk modulus, ideal-gas air, no surface tension, constant gas mass fraction
   y (no release or re-dissolution, no vapour cavitation). The specific volume
   is the mass-weighted sum of the two phases (Eq. 1), v = (1 - y) v_L + y v_G,
@@ -55,18 +56,18 @@ functions:
     expr: 1 / fluid.specific_volume(p)
     unit: kg/m^3
     doc: density of the mixture at absolute pressure p, 1/v(p)
-  dv_dp:
-    args: [p]
-    expr: >
-      -gas_constant * gas_temperature * gas_mass_fraction / fluid.floored_pressure(p)**2
-      - (1 - gas_mass_fraction) * liquid_density / (liquid_bulk_modulus * fluid.liquid_rho(p)**2)
-    unit: m^3/(kg*Pa)
-    doc: derivative of the specific volume with respect to pressure (section 1), negative
   dp_drho:
     args: [p]
-    expr: -fluid.specific_volume(p)**2 / fluid.dv_dp(p)
+    expr: >
+      fluid.specific_volume(p)**2 * fluid.floored_pressure(p)**2 * fluid.liquid_rho(p)**2
+      / (gas_constant * gas_temperature * gas_mass_fraction * fluid.liquid_rho(p)**2
+      + (1 - gas_mass_fraction) * liquid_density / liquid_bulk_modulus * fluid.floored_pressure(p)**2)
     unit: Pa*m^3/kg
-    doc: derivative of pressure with respect to density, -v^2/(dv/dp), used by every continuity equation
+    doc: >
+      derivative of pressure with respect to density, used by every continuity
+      equation: -v^2/(dv/dp) with
+      -dv/dp = R_G T_G y / p^2 + (1 - y) rho_L0 / (B_0 rho_L^2) (section 1),
+      written with numerator and denominator multiplied by p^2 rho_L^2
   effective_bulk_modulus:
     args: [p]
     expr: fluid.rho(p) * fluid.dp_drho(p)
@@ -80,22 +81,25 @@ functions:
   inverse_log_mean:
     args: [a, b]
     expr: >
-      (1 - (a - b) / (2 * b) + (a - b)**2 / (3 * b**2) - (a - b)**3 / (4 * b**3)) / b
-      if abs(a - b) < 1e-3 * b else
-      log(a / b) / ((a - b) if abs(a - b) >= 1e-3 * b else 1e-3 * b)
+      (1 - (max(a, b) - min(a, b)) / min(a, b) * (1 / 2 - (max(a, b) - min(a, b)) / min(a, b)
+      * (1 / 3 - (max(a, b) - min(a, b)) / (4 * min(a, b))))) / min(a, b)
+      if max(a, b) - min(a, b) < 1e-3 * min(a, b) else
+      log(max(a, b) / min(a, b)) / max(max(a, b) - min(a, b), 1e-3 * min(a, b))
     unit: 1/Pa
     doc: >
-      log(a/b)/(a - b) for positive a, b (the inverse of their logarithmic mean,
-      the mean of 1/x over [b, a]); a cubic series when |a - b| < 1e-3 b
-      (error below 1e-12 relative), so that it is finite at a = b. The
-      denominator of the logarithmic branch is guarded as well, because shared
-      subexpressions may be evaluated outside their branch.
+      log(a/b)/(a - b) for positive a, b: the inverse of their logarithmic mean,
+      the mean of 1/x over the interval between them (symmetric in a and b).
+      With u = |a - b|/min(a, b), it is (1 - u/2 + u^2/3 - u^3/4)/min(a, b)
+      when u < 1e-3 (truncation error below 1e-12 relative), so that it is
+      finite, with a finite slope, at a = b. The denominator of the logarithmic
+      branch is bounded away from 0 as well, because the generated code may
+      evaluate shared subexpressions of both branches.
   mean_specific_volume:
     args: [p_high, p_low]
     expr: >
       (1 - gas_mass_fraction) * liquid_bulk_modulus / liquid_density
       * fluid.inverse_log_mean(liquid_bulk_modulus - reference_pressure + fluid.floored_pressure(p_high),
-                               liquid_bulk_modulus - reference_pressure + fluid.floored_pressure(p_low))
+      liquid_bulk_modulus - reference_pressure + fluid.floored_pressure(p_low))
       + gas_constant * gas_temperature * gas_mass_fraction
       * fluid.inverse_log_mean(fluid.floored_pressure(p_high), fluid.floored_pressure(p_low))
     unit: m^3/kg

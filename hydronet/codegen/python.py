@@ -99,7 +99,7 @@ class Generator:
         if location.line:
             where += f":{location.line}"
         who = origin.instance or "circuit"
-        text = f"  {origin.text}" if origin.text else ""
+        text = f"  {' '.join(origin.text.split())}" if origin.text else ""
         return f"{who} ({origin.component}) {origin.item}{text}  [{where}]"
 
     def unpack(self, used: set, indent: str) -> list[str]:
@@ -120,6 +120,7 @@ class Generator:
     def body(self, items: list, indent: str) -> tuple[list[str], set]:
         """Source lines for Statements (shared subexpressions extracted) and raw
         line blocks; also the set of symbols read."""
+        items = self.isolate_branches(items)
         statements = [item for item in items if isinstance(item, Statement)]
         prefix = f"shared_{next(self.shared)}_"
         temporaries = sympy.numbered_symbols(prefix, cls=sympy.Symbol, real=True)
@@ -158,13 +159,67 @@ class Generator:
             lines.append(f"{indent}{self.names[item.target]} = {self.print(expression)}")
         return lines, used
 
+    def isolate_branches(self, items: list) -> list:
+        """Move each conditional expression into its own statement, printed as it is.
+
+        Shared-subexpression extraction would otherwise hoist a branch's terms
+        (a division guarded by the condition, a sqrt of a value that is only
+        positive in that branch) out of the branch and evaluate them always.
+        """
+        result = []
+        counter = itertools.count()
+        for item in items:
+            if not isinstance(item, Statement) or not item.expression.has(sympy.Piecewise):
+                result.append(item)
+                continue
+            extracted = []
+
+            def lift(expression):
+                if isinstance(expression, sympy.Piecewise):
+                    symbol = sympy.Symbol(f"branch({item.target})#{next(counter)}", real=True)
+                    extracted.append((symbol, expression))
+                    return symbol
+                if not expression.args or expression.is_Atom:
+                    return expression
+                return expression.func(*[lift(argument) for argument in expression.args])
+
+            expression = lift(item.expression)
+            for symbol, piecewise in extracted:
+                line = f"    {self.names[symbol]} = {self.print(piecewise)}"
+                result.append(([line], piecewise.free_symbols))
+            result.append(Statement(item.target, expression, item.comment))
+        return result
+
     # ------------------------------------------------------------ the steps
-    def primal(self, for_jacobian: bool, indent: str = "    ") -> tuple[list, dict]:
-        """The evaluation sequence; with for_jacobian, interleaved with derivatives."""
+    def needed_steps(self, targets: set) -> list:
+        """The steps that targets depend on, in evaluation order (a backward sweep),
+        so derivatives() and jacobian() skip observables no derivative needs."""
+        needed = set(targets)
+        kept = []
+        for step in reversed(self.reduced.steps):
+            if isinstance(step, Assignment):
+                if step.target in needed:
+                    kept.append(step)
+                    needed |= step.expression.free_symbols
+                continue
+            produced = set(step.tearing) | {a.target for a in step.inner}
+            if produced & needed:
+                kept.append(step)
+                for assignment in step.inner:
+                    needed |= assignment.expression.free_symbols
+                for residual, _ in step.residuals:
+                    needed |= residual.free_symbols
+        return kept[::-1]
+
+    def primal(self, for_jacobian: bool, indent: str = "    ", everything: bool = False):
+        """The evaluation sequence; with for_jacobian, interleaved with derivatives.
+        Only the steps the state derivatives need, unless everything (outputs)."""
         items: list = []
         gradients = {s.symbol: {k: sympy.Integer(1)} for k, s in enumerate(self.states)}
         seed_names = {k: s.name for k, s in enumerate(self.states)}
-        for step in self.reduced.steps:
+        steps = (self.reduced.steps if everything
+                 else self.needed_steps({s.derivative for s in self.states}))
+        for step in steps:
             if isinstance(step, Assignment):
                 statement = Statement(step.target, step.expression, self.comment(step.origin))
                 items.append(statement)
@@ -359,7 +414,7 @@ class Generator:
                              items, tail), tuple(sparsity)
 
     def outputs_function(self, output_names):
-        items, _ = self.primal(for_jacobian=False)
+        items, _ = self.primal(for_jacobian=False, everything=True)
         tail = [f"    y = np.empty({len(output_names)})"]
         for k, name in enumerate(output_names):
             tail.append(f"    y[{k}] = {self.names[sympy.Symbol(name, real=True)]}  # {name}")
