@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import warnings
 from pathlib import Path
@@ -101,7 +102,7 @@ def command_components(args) -> int:
         definition = library.definition(type_name)
         if definition.kind == "circuit":
             continue
-        doc = definition.doc.split(". ")[0].strip().rstrip(".")
+        doc = _first_sentence(definition.doc)
         tag = " (partial)" if definition.partial else ""
         print(f"{type_name}{tag}: {doc}")
         if definition.ports:
@@ -114,6 +115,12 @@ def command_components(args) -> int:
             print(f"    {function.name}({', '.join(function.args)}) [{function.unit or '1'}]  "
                   f"{function.doc}")
     return 0
+
+
+def _first_sentence(text: str) -> str:
+    """The doc's first sentence (not cut at 'Eq. 5', 'e.g. ' or 'Fig. 4')."""
+    match = re.search(r"(?<!\bEq)(?<!\be\.g)(?<!\bi\.e)(?<!\bFig)(?<!\bcf)\.\s+(?=[A-Z(])", text)
+    return (text[:match.start()] if match else text).strip().rstrip(".")
 
 
 def parser() -> argparse.ArgumentParser:

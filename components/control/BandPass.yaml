@@ -3,7 +3,7 @@ component: BandPass
 doc: >
   Second-order band-pass filter with centre frequency f_c and quality factor
   Q (the band-pass around f_r, Q about 2, of the closed-loop active-control
-  variant of ../shared/PUMP_MODEL.md section 10.2). Transfer function
+  variant of PUMP_MODEL.md section 10.2). Transfer function
   H(s) = gain (w_c/Q) s / (s^2 + (w_c/Q) s + w_c^2), w_c = 2 pi f_c: gain and
   zero phase at f_c, |H| = gain / sqrt(1 + Q^2 (f/f_c - f_c/f)^2) elsewhere,
   -3 dB bandwidth f_c / Q. Realised without differentiating the input, with

@@ -1,7 +1,7 @@
 schema_version: 1
 component: LoadSensingController
 doc: >
-  The load-sensing ("dedicated") pump controller of ../shared/PUMP_MODEL.md
+  The load-sensing ("dedicated") pump controller of PUMP_MODEL.md
   section 10.1. It compares the delivery pressure p_d with the load-sensing
   pressure plus the margin: e_LS = p_d - (p_LS + dp_m). Its normalised valve
   command is u_LS = K_P e_LS + clip_[-L, L](K_I I_LS) with dI_LS/dt = e_LS

@@ -2,7 +2,7 @@ schema_version: 1
 component: PI
 doc: >
   Proportional-integral controller with output limits and anti-windup by
-  conditional integration, the scheme of ../shared/PUMP_MODEL.md section 10.1
+  conditional integration, the scheme of PUMP_MODEL.md section 10.1
   applied to the whole output. The input is the control error e; unlimited =
   proportional_gain e + integral_gain integral, output = clip(unlimited,
   lower_limit, upper_limit), d(integral)/dt = e, except that the integral is

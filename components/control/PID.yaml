@@ -3,7 +3,7 @@ component: PID
 doc: >
   Proportional-integral-derivative controller with a filtered derivative,
   output limits and anti-windup by conditional integration (as control/PI and
-  ../shared/PUMP_MODEL.md section 10.1). The input is the control error e.
+  PUMP_MODEL.md section 10.1). The input is the control error e.
   The derivative term is derivative_gain s / (derivative_time_constant s + 1)
   applied to e, realised with the low-passed error: T_f d(filtered_error)/dt =
   e - filtered_error and derivative = derivative_gain (e -

@@ -3,7 +3,7 @@ component: RunningMean
 doc: >
   Running mean of the input over the last window T, mean(t) = (1/T) integral
   of input from t - T to t (used for the mean delivery pressure over the last
-  revolution or piston period, ../shared/PUMP_MODEL.md section 10.2 and
+  revolution or piston period, PUMP_MODEL.md section 10.2 and
   10.5). The exact moving average has the transfer function
   M(s) = (1 - exp(-sT)) / (sT); it needs the input delayed by T, and no finite
   set of ODEs has a transcendental transfer function, so the mean cannot be

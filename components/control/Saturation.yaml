@@ -3,7 +3,7 @@ component: Saturation
 doc: >
   Hard limiter: output = clip(input, lower_limit, upper_limit), the input
   itself between the limits. With the defaults it is the saturation of the
-  total valve command, u = sat_[-1,1](u_LS + u_AC), of ../shared/PUMP_MODEL.md
+  total valve command, u = sat_[-1,1](u_LS + u_AC), of PUMP_MODEL.md
   section 10.1. The limits must satisfy lower_limit <= upper_limit. The
   output has kinks (not jumps) at the limits.
 ports:

@@ -2,7 +2,7 @@ schema_version: 1
 component: ShaftSynchronousSquareWave
 doc: >
   The shaft-synchronous square-wave command of the active ripple control,
-  ../shared/PUMP_MODEL.md section 10.2: u_AC = offset + U_AC S(N theta + psi)
+  PUMP_MODEL.md section 10.2: u_AC = offset + U_AC S(N theta + psi)
   with S(x) = tanh(sin x / epsilon) and the shaft angle theta = shaft_speed
   time + start_angle (constant speed). Locked to the shaft, it runs exactly at
   the fundamental ripple frequency f_r = N n / 60 (seed Eq. 18; N pistons,

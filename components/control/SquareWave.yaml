@@ -6,7 +6,7 @@ doc: >
   the offset) while sin(2 pi f t + phase) > 0 and -amplitude while it is
   negative, so it changes sign at 2 pi f t + phase = k pi: rising at
   t = (2 k pi - phase)/(2 pi f), falling half a period later. This is the
-  square wave S(x) = tanh(sin x / epsilon) of ../shared/PUMP_MODEL.md section
+  square wave S(x) = tanh(sin x / epsilon) of PUMP_MODEL.md section
   10.2 with x = 2 pi f t + phase; smoothing -> 0 gives sign(sin x). The
   smoothing keeps the output differentiable for the implicit solver: a
   transition takes about 4 smoothing / (2 pi f) (from -0.96 to +0.96 of the

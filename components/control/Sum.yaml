@@ -4,7 +4,7 @@ doc: >
   Weighted sum of two signals: output = gain_1 input_1 + gain_2 input_2
   (Modelica.Blocks.Math.Add). With the default gains +1, +1 it adds the
   load-sensing and the active-control commands, u_LS + u_AC, of
-  ../shared/PUMP_MODEL.md section 10.1; a gain of -1 subtracts.
+  PUMP_MODEL.md section 10.1; a gain of -1 subtracts.
 ports:
   input_1: {domain: input, doc: first signal}
   input_2: {domain: input, doc: second signal}

@@ -3,7 +3,7 @@ fluid: Liquid
 doc: >
   Liquid with constant bulk modulus B: rho(p) = rho0 * exp((p - p0) / B),
   so that dp/drho = B / rho exactly. The default fluid of every circuit.
-  It has no free gas: for the gas-liquid oil of ../shared/PUMP_MODEL.md
+  It has no free gas: for the gas-liquid oil of PUMP_MODEL.md
   section 1 (seed Eq. 1-2), whose stiffness collapses below a few bar, and
   for the compressible orifice law of section 2 (seed Eq. 4, which needs the
   function mean_specific_volume), use fluids/MixtureOil. To first order in

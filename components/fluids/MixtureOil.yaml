@@ -3,7 +3,7 @@ fluid: MixtureOil
 doc: >
   Oil with entrained free air, a homogeneous gas-liquid mixture whose density
   and bulk modulus fall steeply below a few bar. This is the oil model of
-  ../shared/PUMP_MODEL.md section 1 (seed Eq. 1-2): isothermal, constant liquid
+  PUMP_MODEL.md section 1 (seed Eq. 1-2): isothermal, constant liquid
   bulk modulus, ideal-gas air, no surface tension, constant gas mass fraction
   y (no release or re-dissolution, no vapour cavitation). The specific volume
   is the mass-weighted sum of the two phases (Eq. 1), v = (1 - y) v_L + y v_G,

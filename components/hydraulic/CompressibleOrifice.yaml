@@ -2,7 +2,7 @@ schema_version: 1
 component: CompressibleOrifice
 doc: >
   Fixed sharp-edged restriction with the compressible, signed and regularised
-  orifice law of ../shared/PUMP_MODEL.md section 2. From seed Eq. 3-4, the
+  orifice law of PUMP_MODEL.md section 2. From seed Eq. 3-4, the
   mass flow from a to b is
   m_flow = sign(dp) C_d area rho(p_lo) c(p_hi, p_lo) phi(dp), with the throat
   velocity c of seed Eq. 4 for the circuit's fluid, the density at the throat

@@ -3,7 +3,7 @@ component: InertiaPipe
 doc: >
   Lumped pipe (or channel) with fluid inertia and friction but no storage: the
   mass flow from a to b is a state. Momentum balance of the fluid column of
-  length L and cross-section A (the lumped inertance of ../shared/PUMP_MODEL.md
+  length L and cross-section A (the lumped inertance of PUMP_MODEL.md
   section 4, rho L dc/dt = dp, with m_flow = rho A c and drho/dt neglected):
   (L/A) der(m_flow) = (a.p - b.p) - dp_friction. The friction drop is the sum
   of a laminar term (Hagen-Poiseuille, dp = 128 mu L Q / (pi d^4)) and a

@@ -2,7 +2,7 @@ schema_version: 1
 component: LaminarLeakage
 doc: >
   Lumped laminar leakage through a clearance (the piston-bore gap of one cylinder
-  to the case), ../shared/PUMP_MODEL.md section 10.4 and section 3 (addition
+  to the case), PUMP_MODEL.md section 10.4 and section 3 (addition
   A21): m_flow = rho(a.p) G (a.p - b.p), from a to b. The conductance G is the
   volume flow per pressure drop of the gap (pi d h^3 / (12 mu L) for a
   concentric annulus). Connect a to the leaking chamber and b to the case: the

@@ -2,7 +2,7 @@ schema_version: 1
 component: PartialCompressibleOrifice
 partial: true
 doc: >
-  The compressible orifice law of ../shared/PUMP_MODEL.md section 2 for a flow
+  The compressible orifice law of PUMP_MODEL.md section 2 for a flow
   area open_area that the extending part defines (a parameter, a signal, a
   table). Seed Eq. 3-4: the generalised Bernoulli equation c dc = -v dp,
   integrated with the fluid's v(p) from the upstream (stagnation) pressure

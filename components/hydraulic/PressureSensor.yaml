@@ -4,7 +4,7 @@ doc: >
   Ideal pressure transducer: draws no flow from the node it is connected to and
   puts the absolute pressure there on its signal output p [Pa]. Use it for
   the delivery pressure p_d = p_2M that the load-sensing controller reads
-  (../shared/PUMP_MODEL.md sections 3 and 10.1). No dynamics, no offset.
+  (PUMP_MODEL.md sections 3 and 10.1). No dynamics, no offset.
 extends: hydraulic/PartialOnePort
 ports:
   p: {domain: output, unit: Pa, doc: 'absolute pressure at the port [Pa]'}

@@ -5,7 +5,7 @@ doc: >
   change: it holds its port at the absolute tank pressure p whatever flows in or
   out (an ideal pressure source). The pump sucks from it and the load valve,
   the servo valve and the leakage drain to it or to the case, both at 1 bar
-  absolute in ../shared/PUMP_MODEL.md section 11.4 (p_tank, p_case). Only the
+  absolute in PUMP_MODEL.md section 11.4 (p_tank, p_case). Only the
   pressure is modelled: no level, temperature or air release.
 extends: hydraulic/PartialOnePort
 parameters:

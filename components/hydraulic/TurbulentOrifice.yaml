@@ -5,7 +5,7 @@ doc: >
   Q = C_d area sqrt(2 |dp| / rho) sign(dp) from a to b, mass flow rho Q, with the
   density of the fluid at the upstream pressure max(a.p, b.p). The square root
   has an infinite slope at dp = 0; as for the compressible orifice of
-  ../shared/PUMP_MODEL.md section 2 it is multiplied by
+  PUMP_MODEL.md section 2 it is multiplied by
   phi = [dp^2/(dp^2 + dp_transition^2)]^(1/4), i.e.
   m_flow = C_d area sqrt(2 rho) dp / (dp^2 + dp_transition^2)^(1/4): linear
   (laminar-like) below dp_transition, the square-root law above it (within

@@ -2,7 +2,7 @@ schema_version: 1
 component: VariableOrifice
 doc: >
   Restriction whose flow area comes from a signal input, with the compressible
-  orifice law of ../shared/PUMP_MODEL.md section 2. Seed Eq. 3-4 (details in
+  orifice law of PUMP_MODEL.md section 2. Seed Eq. 3-4 (details in
   hydraulic/PartialCompressibleOrifice): m_flow = sign(dp) C_d Omega rho(p_lo)
   c(p_hi, p_lo) phi(dp). The area signal is clipped at 0, so a command below
   zero closes the orifice instead of reversing the flow; leakage_area is added

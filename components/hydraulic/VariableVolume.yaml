@@ -3,7 +3,7 @@ component: VariableVolume
 doc: >
   Chamber of compressible fluid closed by a moving wall (a piston) that a
   translational flange drives. It is the filling-and-emptying volume of
-  ../shared/PUMP_MODEL.md section 3 (seed Eq. 5) with dV/dt from the flange,
+  PUMP_MODEL.md section 3 (seed Eq. 5) with dV/dt from the flange,
   as the displacement actuator chamber of section 8. Sign choice: the chamber grows when the flange moves in +s,
   V = dead_volume + area flange.s (flange.s = 0 is the position where only the
   dead volume is left; keep flange.s > -dead_volume/area, e.g. with an end

@@ -5,7 +5,7 @@ doc: >
   input), sized by the area gradient w of every edge: a positive position
   opens P->A and B->T, a negative one P->B and A->T, each edge with its own
   overlap and the leakage area A_lk, flows by the orifice law of
-  ../shared/PUMP_MODEL.md section 2. The physics is described in
+  PUMP_MODEL.md section 2. The physics is described in
   valves/PartialFourWayMetering; valves/FourWayMeteringRated is the same
   valve sized by a rated flow. Defaults from section 11.6.
 extends: valves/PartialFourWayMetering

@@ -6,7 +6,7 @@ doc: >
   (position = max_stroke, critical centre) at the rated pressure drop across
   that edge, for an incompressible oil of density rated_density,
   Q_rated = C_d (w x_max + A_lk) sqrt(2 dp_rated / rho_rated) (the orifice law
-  of ../shared/PUMP_MODEL.md section 2 in its incompressible limit), so
+  of PUMP_MODEL.md section 2 in its incompressible limit), so
   w = (Q_rated / (C_d sqrt(2 dp_rated / rho_rated)) - A_lk) / x_max. Catalogues
   that quote the flow at a total valve drop P->A->B->T split that drop
   over two edges: give rated_pressure_drop per edge. The equations are those

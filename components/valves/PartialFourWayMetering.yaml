@@ -4,7 +4,7 @@ partial: true
 doc: >
   Metering edges of a four-way servo valve (ports P supply, A and B
   consumers, T tank), the four-way extension of the three-way valve of
-  ../shared/PUMP_MODEL.md section 9 for a double-acting actuator. The spool
+  PUMP_MODEL.md section 9 for a double-acting actuator. The spool
   position is clipped to +-max_stroke (mechanical stops); a positive position
   opens P->A and B->T, a negative one P->B and A->T:
   A_PA = w max(s - o_PA, 0) + A_lk, A_BT = w max(s - o_BT, 0) + A_lk,

@@ -3,7 +3,7 @@ component: PartialThreeWayMetering
 partial: true
 doc: >
   Metering edges of a three-way servo valve (ports P supply, A consumer, T
-  tank or case), ../shared/PUMP_MODEL.md section 9, driven by the spool
+  tank or case), PUMP_MODEL.md section 9, driven by the spool
   position. The position is clipped to +-max_stroke (the mechanical stops,
   section 9) and opens one edge on each side: A_PA = w max(s - o_PA, 0) + A_lk,
   A_AT = w max(-s - o_AT, 0) + A_lk, with the area gradient w (the

@@ -2,7 +2,7 @@ schema_version: 1
 component: ServoValveFourWay
 doc: >
   Four-way servo valve for a double-acting actuator: the second-order spool
-  of ../shared/PUMP_MODEL.md section 9 (valves/Spool; or the ideal valve of
+  of PUMP_MODEL.md section 9 (valves/Spool; or the ideal valve of
   section 10.3 with ideal = 1) driving four metering edges
   (valves/FourWayMetering; positive position opens P->A and B->T, negative
   P->B and A->T, per-edge overlap, leakage area A_lk on each land, orifice

@@ -1,7 +1,7 @@
 schema_version: 1
 component: ServoValveThreeWay
 doc: >
-  The three-way servo valve of ../shared/PUMP_MODEL.md section 9 that meters
+  The three-way servo valve of PUMP_MODEL.md section 9 that meters
   oil into and out of the displacement actuator (section 8): a second-order
   spool (valves/Spool; natural frequency f_n, damping zeta, stroke x_max, or
   the ideal valve of section 10.3 with ideal = 1) driving critical-centre

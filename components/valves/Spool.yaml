@@ -2,7 +2,7 @@ schema_version: 1
 component: Spool
 doc: >
   Servo-valve spool actuated by an ideal solenoid, the second-order system of
-  ../shared/PUMP_MODEL.md section 9: the solenoid force k_sv x_max u drives a
+  PUMP_MODEL.md section 9: the solenoid force k_sv x_max u drives a
   mass-spring-damper spool, d^2 s/dt^2 = w_n^2 (x_max u - s) - 2 zeta w_n ds/dt,
   w_n = 2 pi f_n, with the normalised command u in [-1, 1] (u > 0 opens P->A
   and destrokes the pump). The spool position s is a state and is not

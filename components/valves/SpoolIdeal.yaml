@@ -1,7 +1,7 @@
 schema_version: 1
 component: SpoolIdeal
 doc: >
-  Ideal servo-valve spool of ../shared/PUMP_MODEL.md sections 9 and 10.3
+  Ideal servo-valve spool of PUMP_MODEL.md sections 9 and 10.3
   (infinite bandwidth): the position follows the normalised command
   algebraically, position = clip(x_max u, -x_max, x_max), with no state.
   Use it for the ideal-dynamic case, or valves/Spool with ideal = 1 when the

@@ -1,7 +1,7 @@
 schema_version: 1
 component: ThreeWayMetering
 doc: >
-  Metering edges of the three-way servo valve of ../shared/PUMP_MODEL.md
+  Metering edges of the three-way servo valve of PUMP_MODEL.md
   section 9 (ports P, A, T; spool position input), sized by the area
   gradient w: A_PA = w max(s - o_PA, 0) + A_lk, A_AT = w max(-s - o_AT, 0) +
   A_lk with s clipped to +-x_max, and the orifice law of section 2 on each

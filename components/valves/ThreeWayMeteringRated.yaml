@@ -6,7 +6,7 @@ doc: >
   fully open edge (position = max_stroke, critical centre) at the rated
   pressure drop, for an incompressible oil of density rated_density,
   Q_rated = C_d (w x_max + A_lk) sqrt(2 dp_rated / rho_rated) (the orifice law
-  of ../shared/PUMP_MODEL.md section 2 in its incompressible limit). The area
+  of PUMP_MODEL.md section 2 in its incompressible limit). The area
   gradient follows, w = (Q_rated / (C_d sqrt(2 dp_rated / rho_rated)) - A_lk)
   / x_max; the equations are those of valves/PartialThreeWayMetering. Section 11.6
   quotes about 155 L/min at 35 bar per land for w = 31.4 mm and x_max = 1.3 mm.

@@ -5,7 +5,7 @@ doc: >
   at the angle phi0 whatever torque the rest of the circuit applies
   (Modelica.Mechanics.Rotational.Components.Fixed). The reaction torque
   flange.tau is whatever the node balance needs. Equation: flange.phi = phi0.
-  It is the housing against which the swash plate of ../shared/PUMP_MODEL.md
+  It is the housing against which the swash plate of PUMP_MODEL.md
   section 6 turns (pivot, end stops, bearing friction).
 ports:
   flange: {domain: rotational, doc: "the fixed flange (angle phi0)"}

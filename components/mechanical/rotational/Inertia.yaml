@@ -7,7 +7,7 @@ doc: >
   of hydronet/domains.py (flange.tau is the torque acting ON the body at that
   flange, in the +phi direction): J dw/dt = flange_a.tau + flange_b.tau,
   dphi/dt = w. This is the left-hand side J d2(alpha)/dt2 of the swash-plate
-  equation of motion, ../shared/PUMP_MODEL.md section 6 (seed Eq. 12), without
+  equation of motion, PUMP_MODEL.md section 6 (seed Eq. 12), without
   the friction torque T_a; use InertiaWithFriction for the body with Karnopp
   friction (section 7).
 ports:

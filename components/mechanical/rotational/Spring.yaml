@@ -1,14 +1,13 @@
 schema_version: 1
 component: Spring
 doc: >
-  Linear massless torsion spring between two flanges (Modelica.Mechanics.
-  Rotational.Components.Spring). Its torque is proportional to the relative
+  Linear massless torsion spring between two flanges (Modelica.Mechanics.Rotational.Components.Spring). Its torque is proportional to the relative
   twist beyond the unstressed value: tau = c (flange_b.phi - flange_a.phi -
   phi_rel0). With the sign rule of hydronet/domains.py (flange.tau is the
   torque acting ON the spring at that flange, +phi direction) flange_b.tau =
   tau and flange_a.tau = -tau, so a twisted spring turns whatever is attached
   at flange_b back towards flange_a. It is the restoring part of the end-stop
-  and spring torques of ../shared/PUMP_MODEL.md section 6 in their simplest,
+  and spring torques of PUMP_MODEL.md section 6 in their simplest,
   linear form.
 ports:
   flange_a: {domain: rotational, doc: "first end of the spring"}

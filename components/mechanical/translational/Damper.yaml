@@ -9,7 +9,7 @@ doc: >
   resists any relative motion of its ends. The velocity comes from der() of the
   flange positions (chain rule), so the damper adds no state of its own. This
   is the viscous term 2 zeta omega_n dx_s/dt of the servo-valve spool
-  (../shared/PUMP_MODEL.md section 9).
+  (PUMP_MODEL.md section 9).
 ports:
   flange_a: {domain: translational, doc: left end of the damper}
   flange_b: {domain: translational, doc: right end of the damper}

@@ -6,7 +6,7 @@ doc: >
   to it (Modelica.Mechanics.Translational.Components.Fixed). The reaction force
   flange.f is whatever the node balance needs. Equation: flange.s = s0. Used
   as the ground of the swash-plate and servo-valve spool models
-  (../shared/PUMP_MODEL.md sections 6 and 9).
+  (PUMP_MODEL.md sections 6 and 9).
 ports:
   flange: {domain: translational, doc: the fixed flange (position s0)}
 parameters:

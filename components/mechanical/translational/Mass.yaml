@@ -6,7 +6,7 @@ doc: >
   law with the sign rule of hydronet/domains.py (flange.f is the force acting
   ON the mass at that flange, in the +s direction): m dv/dt = flange_a.f +
   flange_b.f, ds/dt = v. This is the spool equation of motion of
-  ../shared/PUMP_MODEL.md section 9 (and the piston / swash-plate inertia of
+  PUMP_MODEL.md section 9 (and the piston / swash-plate inertia of
   section 6) without the spring and damper, which are separate parts.
 ports:
   flange_a: {domain: translational, doc: 'left flange, at the mass position s'}

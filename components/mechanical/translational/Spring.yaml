@@ -8,7 +8,7 @@ doc: >
   acting ON the spring at that flange, +s direction) the world pulls flange_b
   with +F and flange_a with -F, so a stretched spring pulls whatever is
   attached at flange_b back towards flange_a. This is the spring term of the
-  servo-valve spool (../shared/PUMP_MODEL.md section 9) and of the bias spring
+  servo-valve spool (PUMP_MODEL.md section 9) and of the bias spring
   of section 6.
 ports:
   flange_a: {domain: translational, doc: left end of the spring}
