@@ -97,10 +97,6 @@ class StructureError(HydronetError, ValueError):
     """The equations do not determine the variables (too many, too few, high index)."""
 
 
-class AlgebraicLoopError(HydronetError, ArithmeticError):
-    """A nonlinear algebraic loop failed to converge during simulation."""
-
-
 class ParameterError(HydronetError, KeyError):
     """A parameter name or value given at run time is not acceptable."""
 
@@ -128,6 +124,16 @@ class SimulationError(HydronetError, RuntimeError):
             text += f"\n  Last state: t = {self.t_reached:.6g} s; {shown}"
         return text
 
+
+
+class AlgebraicLoopError(SimulationError, ArithmeticError):
+    """A nonlinear algebraic loop failed to converge during simulation.
+
+    A SimulationError (it carries ``t_reached``, ``worst_states`` and the
+    ``partial`` result) whose location and instance are those of the loop's
+    residual equation. (Fix: it used to be defined but never raised; a loop
+    that did not converge surfaced as a plain SimulationError.)
+    """
 
 
 class HydronetWarning(UserWarning):

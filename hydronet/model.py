@@ -14,10 +14,10 @@ from pathlib import Path
 import numpy as np
 
 from .codegen import GeneratedModel, generate
-from .errors import Location, ParameterError, SimulationError, did_you_mean
+from .errors import AlgebraicLoopError, Location, ParameterError, SimulationError, did_you_mean
 from .lang.library import Library, builtin_library
 from .network import FlatSystem, flatten
-from .reduce import ReducedSystem, reduce_system
+from .reduce import ImplicitBlock, ReducedSystem, reduce_system
 from .results import Result
 from .solve import default_backend, get_backend
 from .units import to_si
@@ -80,6 +80,19 @@ class CompiledModel:
         self.backend = get_backend(backend)(generated)
         self._parameter_index = {name: k for k, name in enumerate(generated.parameter_names)}
 
+    def _check_outputs(self, outputs) -> None:
+        """The circuit's simulation.outputs must name variables the model has."""
+        if not outputs:
+            return
+        known = (set(self.generated.state_names) | set(self.generated.output_names)
+                 | set(self.reduced.aliases) | set(self.model.flat.node_aliases))
+        for name in outputs:
+            if name not in known:
+                raise ParameterError(f"simulation.outputs names '{name}', which the model does "
+                                     "not have." + did_you_mean(name, known),
+                                     location=Location(self.model.flat.file),
+                                     fix="'hydronet codegen FILE --stage reduced' lists them")
+
     @property
     def source(self) -> str:
         return self.generated.source
@@ -116,7 +129,16 @@ class CompiledModel:
                                      location=Location("params"))
             _check_range(parameter, number)
             values[self._parameter_index[name]] = number
-        self.backend.derived_parameters(values)
+        try:
+            self.backend.derived_parameters(values)
+        except (ArithmeticError, ValueError) as error:
+            # fix: an overflow in a computed parameter escaped as a bare OverflowError
+            raise ParameterError(f"a parameter computed from others cannot be evaluated: "
+                                 f"{type(error).__name__}: {error}",
+                                 location=Location(flat.file),
+                                 fix="check the expressions of the computed parameters "
+                                     "('hydronet check FILE' lists them) and the values "
+                                     "given") from None
         bad = [self.generated.parameter_names[k] for k in np.flatnonzero(~np.isfinite(values))]
         if bad:
             raise ParameterError(f"parameter '{bad[0]}' evaluates to {values[self._parameter_index[bad[0]]]}",
@@ -138,6 +160,7 @@ class CompiledModel:
         if t_end <= t_start:
             raise ParameterError(f"t_end ({t_end:g} s) must be after t_start ({t_start:g} s)",
                                  location=Location(self.model.flat.file))
+        self._check_outputs(settings.outputs)
         p = self.parameter_vector(params)
         x = self.backend.initial_state(p) if x0 is None else np.asarray(x0, dtype=float)
         w = self.backend.initial_work(p)
@@ -152,11 +175,13 @@ class CompiledModel:
         t, X, statistics, failure = self.backend.integrate(
             p, x, w, t_start, t_end, method, rtol, atol_vector, max_step, output_times)
         outputs = self.backend.evaluate_outputs(t, X, p, w)
+        if failure is None:  # an observable that failed on the way is a failure too
+            failure = getattr(self.backend, "output_failure", None)
         result = Result(t=t, states=X, outputs=outputs, state_names=self.generated.state_names,
                         output_names=self.generated.output_names, aliases=self.reduced.aliases,
                         node_aliases=self.model.flat.node_aliases,
                         parameters=dict(zip(self.generated.parameter_names, p.tolist())),
-                        statistics=statistics)
+                        statistics=statistics, selected=settings.outputs)
         if failure is not None:
             result.status, result.message = "failed", failure[2]
             raise _failure(self, result, failure)
@@ -183,8 +208,29 @@ def _failure(compiled: CompiledModel, result: Result, failure) -> SimulationErro
     x_failed = np.asarray(x_failed, dtype=float)
     size = np.where(np.isfinite(x_failed), np.abs(x_failed) / nominals, np.inf)
     worst = [(names[k], float(x_failed[k])) for k in np.argsort(-size)[:5]]
+    # A nonlinear loop that did not converge: name its residual equation (fix:
+    # AlgebraicLoopError existed but was never raised).
+    for step in compiled.reduced.steps:
+        if not isinstance(step, ImplicitBlock) or step.linear:
+            continue
+        if f"nonlinear loop in {', '.join(str(t) for t in step.tearing)} did" not in message:
+            continue
+        origin = step.residuals[0][1]
+        return AlgebraicLoopError(
+            f"at t = {t_failed:.6g} s: {message.removeprefix('outputs: ')}; the loop's "
+            "residual is "
+            f"{origin.item}{(' ' + repr(origin.text)) if origin.text else ''} of "
+            f"{origin.instance or 'the circuit'}",
+            t_reached=float(result.t[-1]), worst_states=worst, partial=result,
+            location=origin.location, instance=origin.instance or None,
+            fix="the partial result is in error.partial; check that the loop's equations have "
+                "a real solution for these parameters, and give its variables start values "
+                "near it (they are Newton's first guess)")
+    what = (f"the outputs could not be computed at t = {t_failed:.6g} s: "
+            f"{message.removeprefix('outputs: ')}" if message.startswith("outputs: ")
+            else f"the solver stopped at t = {t_failed:.6g} s: {message}")
     return SimulationError(
-        f"the solver stopped at t = {t_failed:.6g} s: {message}",
+        what,
         t_reached=float(result.t[-1]), worst_states=worst, partial=result,
         location=Location(compiled.model.flat.file),
         fix="the partial result is in error.partial; look at the states above, check the "

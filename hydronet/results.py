@@ -49,6 +49,7 @@ class Result:
     statistics: SolverStatistics = field(default_factory=SolverStatistics)
     status: str = "success"
     message: str = ""
+    selected: tuple | None = None      # the circuit's simulation.outputs, written by to_csv
 
     def __post_init__(self):
         self._columns = {name: ("state", k) for k, name in enumerate(self.state_names)}
@@ -97,9 +98,10 @@ class Result:
         return pandas.DataFrame({"time": self.t, **{n: self[n] for n in names}})
 
     def to_csv(self, path, names=None) -> Path:
-        """Write time and the named variables (default: all) with an SI header."""
+        """Write time and the named variables with an SI header (default: the
+        circuit's simulation.outputs, else every state and computed variable)."""
         path = Path(path)
-        names = list(names or (list(self.state_names) + list(self.output_names)))
+        names = list(names or self.selected or (list(self.state_names) + list(self.output_names)))
         columns = [self.t] + [self[n] for n in names]
         with path.open("w", newline="") as handle:
             writer = csv.writer(handle)

@@ -92,7 +92,12 @@ def to_si(value, unit_text: str, *, location: Location | None = None, name: str 
         raise UnitError(f"'{value}' is not a quantity for '{name}'", location=location,
                         fix="write a number followed by a unit, e.g. '150 bar'")
     number = float(match.group("number"))
-    given = parse_unit(match.group("unit") or "", location, name)
+    if not match.group("unit"):
+        # Text without a unit is a bare number, SI in the declared unit like a YAML
+        # number (fix: YAML 1.1 reads 2e-7 as the text '2e-7', which was then taken
+        # as dimensionless and refused for every unit but '1').
+        return number * (1 * declared).to_base_units().magnitude
+    given = parse_unit(match.group("unit"), location, name)
     quantity = registry.Quantity(number, given)
     if quantity.dimensionality != (1 * declared).dimensionality:
         raise UnitError(

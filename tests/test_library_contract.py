@@ -14,13 +14,13 @@ TYPES = [t for t in LIBRARY.all_types() if t.split("/")[0] in
          {"fluids", "hydraulic", "mechanical", "valves", "control", "pumps"}]
 
 
-def _types_used_by(definition, seen):
+def _types_used_by(definition, seen, library):
     for instance in definition.components.values():
         if instance.type not in seen:
             seen.add(instance.type)
-            child = LIBRARY.definition(instance.type)
+            child = library.definition(instance.type)
             seen.update(child.extends)
-            _types_used_by(child, seen)
+            _types_used_by(child, seen, library)
 
 
 def _used_types() -> set:
@@ -38,7 +38,7 @@ def _used_types() -> set:
             used.add(instance.type)
             child = library.definition(instance.type)
             used.update(child.extends)
-            _types_used_by(child, used)
+            _types_used_by(child, used, library)
     return used
 
 

@@ -3,8 +3,8 @@ circuit: pump_fe_9
 doc: >
   pump-fe-9 (shared/BENCHMARKS.md): filling and emptying of a 9-piston axial
   pump at a fixed swash angle, exactly as the benchmark defines it. Nine
-  cylinders, each a pump_fe_9/PistonChamber between a suction and a delivery
-  pump_fe_9/PortPlateOrifice (phase 2 pi i / 9), draw from a 1 bar suction
+  cylinders (pump_fe_9/Cylinder: a PistonChamber between a suction and a
+  delivery PortPlateOrifice; phase 2 pi i / 9) draw from a 1 bar suction
   line and deliver into the delivery volume p1 (V1M = 0.2 L), which
   feeds the hose volume p2 (V2M = 0.5 L) through A_12 = 5e-5 m^2; the hose
   drains to a 1 bar tank through A_load = 1.049e-5 m^2. Oil: rho(p) = 860
@@ -16,10 +16,7 @@ doc: >
   hand-written baselines are in benchmarks/baselines/.
 fluid: {type: fluids/Liquid, density: 860 kg/m^3, bulk_modulus: 1.6 GPa, reference_pressure: 1 bar}
 components:
-  # cylinder i (BENCHMARKS.md "chamber i"): suction_port[i] -> chamber[i] -> delivery_port[i]
-  suction_port: {type: pump_fe_9/PortPlateOrifice, count: 9, shaft_speed: 1500 rpm, phase: "2 * pi * index / count", port_offset: 0 deg}
-  chamber: {type: pump_fe_9/PistonChamber, count: 9, shaft_speed: 1500 rpm, phase: "2 * pi * index / count", p0: 1 bar}
-  delivery_port: {type: pump_fe_9/PortPlateOrifice, count: 9, shaft_speed: 1500 rpm, phase: "2 * pi * index / count", port_offset: 180 deg}
+  cylinder: {type: pump_fe_9/Cylinder, count: 9, shaft_speed: 1500 rpm, phase: "2 * pi * index / count", p0: 1 bar}
   suction_supply: {type: hydraulic/PressureSource, p: 1 bar}
   delivery_volume: {type: hydraulic/Volume, V: 0.2 L, p0: 150 bar}
   hose_orifice: {type: pump_fe_9/TurbulentOrifice, area: 5.0e-5 m^2}
@@ -27,17 +24,8 @@ components:
   load_orifice: {type: pump_fe_9/TurbulentOrifice, area: 1.049e-5 m^2}
   tank: {type: hydraulic/PressureSource, p: 1 bar}
 nodes:
-  suction: [suction_supply.port, "suction_port[*].a"]
-  displacement_0: ["suction_port[0].b", "chamber[0].port", "delivery_port[0].a"]
-  displacement_1: ["suction_port[1].b", "chamber[1].port", "delivery_port[1].a"]
-  displacement_2: ["suction_port[2].b", "chamber[2].port", "delivery_port[2].a"]
-  displacement_3: ["suction_port[3].b", "chamber[3].port", "delivery_port[3].a"]
-  displacement_4: ["suction_port[4].b", "chamber[4].port", "delivery_port[4].a"]
-  displacement_5: ["suction_port[5].b", "chamber[5].port", "delivery_port[5].a"]
-  displacement_6: ["suction_port[6].b", "chamber[6].port", "delivery_port[6].a"]
-  displacement_7: ["suction_port[7].b", "chamber[7].port", "delivery_port[7].a"]
-  displacement_8: ["suction_port[8].b", "chamber[8].port", "delivery_port[8].a"]
-  delivery: ["delivery_port[*].b", delivery_volume.port, hose_orifice.a]
+  suction: [suction_supply.port, "cylinder[*].suction"]
+  delivery: ["cylinder[*].delivery", delivery_volume.port, hose_orifice.a]
   hose: [hose_orifice.b, hose_volume.port, load_orifice.a]
   drain: [load_orifice.b, tank.port]
 simulation: {t_end: 0.2 s, method: BDF, rtol: 1e-6, atol: 1e-5, output_interval: 1e-5 s}

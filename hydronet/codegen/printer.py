@@ -39,11 +39,15 @@ class ScalarPrinter(PythonCodePrinter):
         base, exponent = expr.args
         if exponent == sympy.Rational(1, 2):
             return f"math.sqrt({self._print(base)})"
+        # The two forms below are products and quotients, so they are bracketed:
+        # sympy's Mul printer treats a Pow as binding tighter than '/', and printed
+        # x/(a*a) as 'x/a*a' = x (fix: this made wrong Jacobians, e.g. of a
+        # variable volume, where V**2 sits in a denominator).
         if exponent == -1:
-            return f"1.0/{self.parenthesize(base, sympy.printing.precedence.PRECEDENCE['Pow'])}"
+            return f"(1.0/{self.parenthesize(base, sympy.printing.precedence.PRECEDENCE['Pow'])})"
         if exponent.is_Integer and 1 < int(exponent) <= 4:
             base_text = self.parenthesize(base, sympy.printing.precedence.PRECEDENCE["Pow"])
-            return "*".join([base_text] * int(exponent))
+            return "(" + "*".join([base_text] * int(exponent)) + ")"
         if exponent.is_Integer:
             base_text = self.parenthesize(base, sympy.printing.precedence.PRECEDENCE["Pow"])
             return f"{base_text}**{int(exponent)}"

@@ -15,6 +15,7 @@ import sympy
 
 from ..domains import DOMAINS
 from ..errors import Location, SchemaError, StructureError, did_you_mean
+from ..units import check_si, looks_like_quantity, to_si
 from .expressions import TIME, parse_equation, parse_expression
 from .schema import EquationSpec, FileSpec, PortSpec
 from .source import Mapping, Sequence
@@ -157,7 +158,10 @@ def build_definition(spec: FileSpec, raw: Mapping, type_name: str, parents: list
         raise SchemaError("'fluid:' in a fluid file is its name", location=raw.location("fluid"))
     definition = Definition(type_name=type_name, kind=kind, name=name, file=raw.file,
                             doc=spec.doc.strip(), partial=spec.partial,
-                            extends=list(spec.extends), location=raw.location())
+                            extends=list(spec.extends),
+                            # the 'component:' (or circuit:/fluid:) line names the file's
+                            # subject (fix: whole-file errors pointed at line 1)
+                            location=raw.location(kind) if kind in raw else raw.location())
     if kind == "circuit":
         definition.fluid = spec.fluid
         definition.fluid_location = raw.location("fluid") if "fluid" in raw else None
@@ -209,6 +213,10 @@ def _add_own(definition: Definition, spec: FileSpec, raw: Mapping) -> None:
             raise SchemaError(f"parameter '{parameter_name}' redeclares the unit of "
                               f"'{inherited.unit}' as '{parameter.unit}'", location=location,
                               fix="keep the inherited unit; only the default may change")
+        check_si(parameter.unit, location, parameter_name)
+        if isinstance(parameter.default, (int, float, str)) and (
+                not isinstance(parameter.default, str) or looks_like_quantity(parameter.default)):
+            to_si(parameter.default, parameter.unit, location=location, name=parameter_name)
         definition.parameters[parameter_name] = Parameter(
             parameter_name, parameter.unit, parameter.default, parameter.min, parameter.max,
             parameter.doc or (inherited.doc if inherited else ""), parameter.structural, location)
@@ -216,6 +224,7 @@ def _add_own(definition: Definition, spec: FileSpec, raw: Mapping) -> None:
     for variable_name, variable in spec.variables.items():
         location = where("variables", variable_name)
         _check_name(variable_name, location, "variable")
+        check_si(variable.unit, location, variable_name)
         definition.variables[variable_name] = Variable(variable_name, variable.unit, variable.start,
                                                        variable.nominal, variable.doc, location)
 

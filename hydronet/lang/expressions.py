@@ -48,6 +48,24 @@ FUNCTIONS = {
     "der": (1, Der),
 }
 CONSTANTS = {"pi": sympy.pi, "time": TIME}
+MAX_MAGNITUDE = 1e300
+
+
+def _sign(x):
+    return 1.0 if x > 0 else (-1.0 if x < 0 else 0.0)
+
+
+# The same functions on floats, for calls whose arguments are all numbers.
+FLOAT_FUNCTIONS = {
+    "sqrt": math.sqrt, "exp": math.exp, "log": math.log, "sin": math.sin, "cos": math.cos,
+    "tan": math.tan, "asin": math.asin, "acos": math.acos, "atan": math.atan,
+    "atan2": math.atan2, "sinh": math.sinh, "cosh": math.cosh, "tanh": math.tanh,
+    "abs": abs, "sign": _sign, "floor": math.floor, "mod": lambda a, b: a % b,
+    "min": min, "max": max, "clip": lambda x, lower, upper: min(max(x, lower), upper),
+}
+ALLOWED = ("use numbers, names (V, port.p, piston[3].p), + - * / **, comparisons, "
+           "and/or/not, 'a if c else b', fluid.name(...) and the functions "
+           + ", ".join(sorted(FUNCTIONS)))
 
 
 def symbol(name: str) -> sympy.Symbol:
@@ -76,8 +94,9 @@ class _Walker:
         self.what = what
 
     def fail(self, message: str, fix: str | None = None):
+        # every refusal says what is allowed (fix: most had no 'Fix:' line)
         raise ExpressionError(f"{message} in {self.what} '{self.text[:120]}'",
-                              location=self.location, fix=fix)
+                              location=self.location, fix=fix or ALLOWED)
 
     def name_of(self, node) -> str:
         """Dotted name of a Name / Attribute / Subscript chain, e.g. piston[3].p."""
@@ -94,7 +113,9 @@ class _Walker:
             if not (isinstance(index, ast.Constant) and type(index.value) is int and index.value >= 0):
                 self.fail("an array index must be a whole number like piston[3]")
             return f"{self.name_of(node.value)}[{index.value}]"
-        self.fail(f"'{ast.unparse(node)}' is not a name")
+        self.fail(f"'{ast.unparse(node)}' is not a name",
+                  fix="names are plain (V), port variables (port.p), array members "
+                      "(piston[3].p) or fluid functions (fluid.rho(p))")
 
     def visit(self, node) -> sympy.Expr:
         if isinstance(node, ast.Constant):
@@ -146,15 +167,15 @@ class _Walker:
         left, right = self.visit(node.left), self.visit(node.right)
         op = node.op
         if isinstance(op, ast.Add):
-            return left + right
+            return self.bounded(left + right)
         if isinstance(op, ast.Sub):
-            return left - right
+            return self.bounded(left - right)
         if isinstance(op, ast.Mult):
-            return left * right
+            return self.bounded(left * right)
         if isinstance(op, ast.Div):
             if right.is_zero:
                 self.fail("division by the literal zero")
-            return left / right
+            return self.bounded(left / right)
         if isinstance(op, ast.Pow):
             exponent = _numeric_value(right)
             if exponent is not None and abs(exponent) > MAX_EXPONENT:
@@ -170,6 +191,16 @@ class _Walker:
             return left ** right
         self.fail(f"the operator '{type(op).__name__}' is not allowed",
                   fix="use + - * / ** only")
+
+    def bounded(self, result) -> sympy.Expr:
+        """A number that came out of literal arithmetic must be a finite float
+        (fix: 1e300 * 1e300 and exp(1000.0) went on as 1e600 and worse)."""
+        if result.is_Number:
+            value = float(result)
+            if not math.isfinite(value) or abs(value) > MAX_MAGNITUDE:
+                self.fail(f"the number {sympy.Float(result, 3)} is out of range "
+                          f"(limit {MAX_MAGNITUDE:g})", fix="write a smaller number")
+        return result
 
     def compare(self, node) -> sympy.Expr:
         operators = {ast.Lt: sympy.Lt, ast.LtE: sympy.Le, ast.Gt: sympy.Gt, ast.GtE: sympy.Ge}
@@ -207,12 +238,23 @@ class _Walker:
         if arity is not None and len(arguments) != arity:
             self.fail(f"{name}() takes {arity} argument{'s' if arity > 1 else ''}, "
                       f"got {len(arguments)}")
+        if name in FLOAT_FUNCTIONS and all(a.is_Number for a in arguments):
+            # A function of numbers is computed here in float arithmetic (fix: sympy
+            # evaluated it to arbitrary precision, and sin(exp(exp(100.0))) never
+            # returned: a resource bomb).
+            try:
+                value = FLOAT_FUNCTIONS[name](*[float(a) for a in arguments])
+            except (ArithmeticError, ValueError):
+                self.fail(f"{name}() of {', '.join(f'{float(a):g}' for a in arguments)} "
+                          "cannot be computed", fix="the result must be a finite real number")
+            return self.bounded(_number(float(value)))
         return function(*arguments)
 
 
 def _parse(text: str, location: Location | None, what: str) -> ast.AST:
     if not isinstance(text, str):
-        raise ExpressionError(f"{what} must be text, got {type(text).__name__}", location=location)
+        raise ExpressionError(f"{what} must be text, got {type(text).__name__}", location=location,
+                              fix="quote the expression")
     if len(text) > MAX_TEXT:
         raise ExpressionError(f"{what} is longer than {MAX_TEXT} characters", location=location,
                               fix="split it with intermediate variables")
@@ -223,7 +265,8 @@ def _parse(text: str, location: Location | None, what: str) -> ast.AST:
                               location=location,
                               fix="check the brackets and operators") from None
     except (RecursionError, MemoryError, ValueError):
-        raise ExpressionError(f"{what} is nested too deeply", location=location) from None
+        raise ExpressionError(f"{what} is nested too deeply", location=location,
+                              fix="split it with intermediate variables") from None
     if sum(1 for _ in ast.walk(tree)) > MAX_NODES:
         raise ExpressionError(f"{what} has more than {MAX_NODES} terms", location=location,
                               fix="split it with intermediate variables")
@@ -240,7 +283,30 @@ def parse_expression(text, location: Location | None = None,
     try:
         return walker.visit(body)
     except RecursionError:
-        raise ExpressionError(f"{what} is nested too deeply", location=location) from None
+        raise ExpressionError(f"{what} is nested too deeply", location=location,
+                              fix="split it with intermediate variables") from None
+
+
+def evaluate(expr, values: dict | None = None) -> float:
+    """The value of a parameter expression at numbers for its symbols ({Symbol:
+    number}), computed in float arithmetic on `math` as the generated code does,
+    never by sympy's arbitrary-precision evaluation (which an expression such as
+    sin(exp(pi**100)) keeps busy for ever). ValueError unless finite and real."""
+    if isinstance(expr, (int, float)):
+        number = float(expr)
+    elif expr.is_Number:
+        number = float(expr)
+    else:
+        symbols = sorted(expr.free_symbols, key=str)
+        arguments = [float(values[s]) for s in symbols]
+        try:
+            number = sympy.lambdify(symbols, expr, modules="math")(*arguments)
+            number = float(number)
+        except (ArithmeticError, ValueError, TypeError) as error:
+            raise ValueError(f"{expr} cannot be computed ({error})") from None
+    if not math.isfinite(number):
+        raise ValueError(f"{expr} is not finite")
+    return number
 
 
 def parse_equation(text, location: Location | None = None) -> sympy.Expr:
@@ -254,4 +320,5 @@ def parse_equation(text, location: Location | None = None) -> sympy.Expr:
     try:
         return walker.visit(body.left) - walker.visit(body.comparators[0])
     except RecursionError:
-        raise ExpressionError("equation is nested too deeply", location=location) from None
+        raise ExpressionError("equation is nested too deeply", location=location,
+                              fix="split it with intermediate variables") from None

@@ -23,6 +23,13 @@ Value = Union[float, int, str]
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
+    @pydantic.field_validator("unit", mode="before", check_fields=False)
+    @classmethod
+    def _unit_text(cls, value):
+        """'unit: 1' (dimensionless) arrives from YAML as the number 1."""
+        return str(value) if isinstance(value, (int, float)) and not isinstance(value, bool) \
+            else value
+
 
 class PortSpec(_Strict):
     domain: Literal["hydraulic", "translational", "rotational", "input", "output"]

@@ -8,6 +8,7 @@ so are files over a size limit.
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import yaml
@@ -87,8 +88,14 @@ _Loader.compose_node = _compose_node
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 # Timestamps and other implicit types beyond numbers/bools/null are not hydronet values.
+# Numbers follow YAML 1.2 rather than PyYAML's YAML 1.1 (fix: '1:30' was the base-60
+# integer 90, and '2e-7', with no dot, was text rather than a number).
+_INT = re.compile(r"^[-+]?(?:0|[1-9][0-9_]*)$")
+_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*\.[0-9_]*(?:[eE][-+]?[0-9]+)?"
+                    r"|\.[0-9][0-9_]*(?:[eE][-+]?[0-9]+)?|[0-9][0-9_]*[eE][-+]?[0-9]+)$")
+_NUMBERS = {"tag:yaml.org,2002:int": _INT, "tag:yaml.org,2002:float": _FLOAT}
 _Loader.yaml_implicit_resolvers = {
-    key: [(tag, regexp) for tag, regexp in resolvers
+    key: [(tag, _NUMBERS.get(tag, regexp)) for tag, regexp in resolvers
           if tag in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:int",
                      "tag:yaml.org,2002:float", "tag:yaml.org,2002:null")]
     for key, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
@@ -113,6 +120,9 @@ def load_yaml_text(text: str, name: str) -> Mapping:
                               fix="check the indentation and the ':' after each key") from None
     except yaml.YAMLError as error:
         raise FileFormatError(f"not valid YAML: {error}", location=Location(name)) from None
+    except RecursionError:
+        raise FileFormatError("the YAML is nested too deeply", location=Location(name),
+                              fix="hydronet files need only a few levels of nesting") from None
     finally:
         loader.dispose()
     if not isinstance(data, Mapping):

@@ -6,7 +6,8 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..errors import Location
+from ..errors import Location, ParameterError
+from ..lang.expressions import evaluate
 
 
 @dataclass(frozen=True)
@@ -94,8 +95,17 @@ class FlatSystem:
                 if parameter.value is not None:
                     values[parameter.symbol] = sympy.Float(parameter.value)
                 elif parameter.binding.free_symbols <= set(values):
-                    values[parameter.symbol] = sympy.Float(
-                        float(parameter.binding.xreplace(values)))
+                    # float arithmetic, not sympy's (fix: float(binding.xreplace(...))
+                    # could run for ever on e.g. sin(exp(pi**100)))
+                    try:
+                        number = evaluate(parameter.binding, values)
+                    except ValueError as error:
+                        raise ParameterError(
+                            f"parameter '{parameter.name}' = {parameter.binding} does not "
+                            f"evaluate to a finite real number: {error}",
+                            location=parameter.location,
+                            fix="check its expression and the values it uses") from None
+                    values[parameter.symbol] = sympy.Float(number)
                 else:
                     remaining.append(parameter)
             if len(remaining) == len(pending):

@@ -19,9 +19,10 @@ import sympy
 from sympy.core.function import AppliedUndef
 
 from ..domains import DOMAINS
-from ..errors import Location, NetworkError, ParameterError, SchemaError, did_you_mean
+from ..errors import (ExpressionError, HydronetError, Location, NetworkError, ParameterError,
+                      SchemaError, UnitError, did_you_mean)
 from ..lang.definitions import Definition, Instance
-from ..lang.expressions import TIME, parse_expression, symbol
+from ..lang.expressions import TIME, evaluate, parse_expression, symbol
 from ..lang.library import Library
 from ..units import check_si, looks_like_quantity, to_si
 from .flat import FlatEquation, FlatParameter, FlatSystem, FlatVariable, Origin, SimulationSettings
@@ -50,6 +51,7 @@ class Flattener:
         self.fluid: Definition | None = None
         self.fluid_path = "fluid"
         self.numeric_cache: dict = {}
+        self.instance_locations: dict = {}  # flat instance name -> where it is declared
 
     # ----------------------------------------------------------------- entry
     def flatten(self, circuit: Definition) -> FlatSystem:
@@ -124,8 +126,16 @@ class Flattener:
             raise SchemaError(f"'{name}' must be a number, a quantity or an expression, "
                               f"got {raw!r}", location=location, instance=where)
         if isinstance(raw, (int, float)) or looks_like_quantity(str(raw)):
-            return to_si(raw, unit, location=location, name=name), None
-        expr = parse_expression(str(raw), location, f"value of '{name}'")
+            try:
+                return to_si(raw, unit, location=location, name=name), None
+            except UnitError as error:
+                error.instance = error.instance or where or "<circuit>"
+                raise
+        try:
+            expr = parse_expression(str(raw), location, f"value of '{name}'")
+        except ExpressionError as error:  # fix: name the instance, as for a UnitError
+            error.instance = error.instance or where or "<circuit>"
+            raise
         unknown = sorted(str(s) for s in expr.free_symbols if str(s) not in scope)
         if unknown:
             raise SchemaError(f"the value of '{name}' uses '{unknown[0]}', which is not a "
@@ -141,6 +151,17 @@ class Flattener:
         bound = expr.xreplace({symbol(k): v for k, v in scope.items()})
         if bound.is_Number:
             return float(bound), None
+        if not bound.free_symbols:
+            # a constant such as exp(2) or sqrt(-1), evaluated now in float arithmetic
+            # (fix: it became a 'bound' parameter, and sqrt(-1) crashed the reduction
+            # with TypeError, exp(1000) the run with OverflowError)
+            try:
+                return evaluate(bound), None
+            except ValueError as error:
+                raise SchemaError(f"the value of '{name}' = {raw!r} is not a finite real "
+                                  f"number ({error})", location=location,
+                                  instance=where or "<circuit>",
+                                  fix="give a value that evaluates to a finite number") from None
         return None, bound
 
     def _bind_parameters(self, definition: Definition, path: str, modifications: dict,
@@ -171,7 +192,8 @@ class Flattener:
             else:
                 raise SchemaError(
                     f"parameter '{name}' of {definition.type_name} has no value",
-                    location=next(iter(modification_locations.values()), None)
+                    location=self.instance_locations.get(path)
+                    or next(iter(modification_locations.values()), None)
                     or parameter.location, instance=where or "<circuit>",
                     fix=f"give it a value where '{where or 'the circuit'}' is declared, "
                         f"e.g. '{name}: ...' ({parameter.doc or parameter.unit})")
@@ -212,11 +234,16 @@ class Flattener:
             if self.numeric_cache[name] is None:
                 raise SchemaError(f"{what} depends on itself through '{name}'",
                                   location=location)
-            values[item] = self.numeric_cache[name]
-        result = expr.xreplace(values)
-        if not result.is_Number and not result.is_number:
-            raise SchemaError(f"{what} is not a number: {result}", location=location)
-        return float(result)
+            # A sympy number, not a float: xreplace of a lone symbol returns the value
+            # itself (fix: 'count: pistons' crashed with AttributeError on float).
+            values[item] = sympy.Float(self.numeric_cache[name])
+        if expr.free_symbols - set(values):
+            raise SchemaError(f"{what} is not a number: {expr}", location=location)
+        try:  # float arithmetic, not sympy's (fix: see lang.expressions.evaluate)
+            return evaluate(expr, values)
+        except ValueError as error:
+            raise SchemaError(f"{what} {error}", location=location,
+                              fix="the value must be a finite real number") from None
 
     # ------------------------------------------------------------- instances
     def instantiate(self, definition: Definition, path: str, modifications: dict,
@@ -294,7 +321,12 @@ class Flattener:
                 if head in subs:
                     mapping[item] = symbol(join(path, str(item)))
             residual = equation.residual.xreplace(mapping)
-            residual = self._expand_fluid_calls(residual, equation.location)
+            try:
+                residual = self._expand_fluid_calls(residual, equation.location)
+            except SchemaError as error:
+                error.instance = error.instance or path or "<circuit>"
+                error.what += f" (equation '{equation.name}' of {definition.type_name})"
+                raise
             self.system.equations.append(FlatEquation(
                 residual, Origin(path, definition.type_name, equation.name, equation.location,
                                  equation.text)))
@@ -303,10 +335,17 @@ class Flattener:
                               depth: int) -> None:
         parent_names = {str(k): v for k, v in scope.items()}
         for instance in definition.components.values():
-            child = self.library.definition(instance.type, instance.location)
+            try:
+                child = self.library.definition(instance.type, instance.location)
+            except HydronetError as error:  # fix: an unknown type did not name the instance
+                error.instance = error.instance or join(path, instance.name)
+                raise
             count = self._count(instance, path)
             for k in range(count if count is not None else 1):
                 name = f"{instance.name}[{k}]" if count is not None else instance.name
+                # Where the instance is declared, for errors about it as a whole
+                # (fix: a missing parameter value pointed at the component file).
+                self.instance_locations[join(path, name)] = instance.location
                 child_scope = dict(parent_names)
                 child_scope["index"] = sympy.Integer(k)
                 child_scope["count"] = sympy.Integer(count if count is not None else 1)
@@ -346,11 +385,17 @@ class Flattener:
             child = self.library.definition(instance.type, instance.location)
             for point, (port, _, owner, type_name) in self.points.items():
                 head = join(path, instance.name)
-                if not (owner == head or owner.startswith(head + "[")):
+                # The instance itself or one element of its array; not the parts
+                # inside an element (fix: 'head[' also matched head[0].volume, so a
+                # composite inside an array reported its inner ports as unconnected).
+                if not re.fullmatch(re.escape(head) + r"(\[\d+\])?", owner):
                     continue
                 if point.rsplit(".", 1)[0] != owner or point in mentioned:
                     continue
-                plug = "hydraulic/Plug" if port.domain == "hydraulic" else "a source or a sink"
+                plug = {"hydraulic": "hydraulic/Plug",
+                        "translational": "mechanical/translational/Free",
+                        "rotational": "mechanical/rotational/Free",
+                        "output": "control/SignalSink"}.get(port.domain, "a signal source")
                 raise NetworkError(
                     f"port '{port.name}' of '{owner}' ({type_name}) is not connected",
                     location=instance.location, instance=owner,

@@ -11,6 +11,7 @@ import networkx as nx
 import sympy
 
 from ..errors import HighIndexWarning, StructureError
+from ..lang.expressions import evaluate
 from ..network.flat import FlatSystem
 from .aliases import eliminate_aliases
 from .blocks import closed_form, solve_block
@@ -189,21 +190,31 @@ def _check_joined_states(flat: FlatSystem, groups: dict, differentiated: set) ->
         for name in joined:
             start = flat.variables[name].start
             if start is not None:
-                starts[name] = float(start.xreplace(values))
+                starts[name] = evaluate(start, values)  # float arithmetic, not sympy's
         described = ", ".join(f"{name} = {value:.6g}" for name, value in starts.items())
+        # Point at the node of the circuit that joins them (fix: the error pointed
+        # at the Volume's own file, where nothing is wrong).
+        origin = flat.variables[joined[1]].origin
+        group = {sympy.Symbol(m, real=True) for m in members}
+        for equation in flat.equations:
+            if (equation.origin.component == "node" and len(equation.residual.free_symbols) > 1
+                    and equation.residual.free_symbols <= group):
+                origin = equation.origin
+                break
         if starts and max(starts.values()) - min(starts.values()) > 1e-9 * max(
                 1.0, max(abs(v) for v in starts.values())):
-            origin = flat.variables[joined[1]].origin
             raise StructureError(
-                f"high-index system: {' and '.join(instances)} are joined directly, so their "
-                f"states {', '.join(joined)} are forced equal, but they start at different "
-                f"values ({described})", location=origin.location, instance=origin.instance,
+                f"high-index system: {' and '.join(instances)} are joined directly "
+                f"({origin.item}), so their states {', '.join(joined)} are forced equal, but "
+                f"they start at different values ({described})", location=origin.location,
+                instance=instances[-1],
                 fix="put a resistance (an orifice or a pipe) between them, or give them the "
                     "same start value")
         warnings.warn(HighIndexWarning(
-            f"{' and '.join(instances)} are joined directly (no resistance between them); "
-            f"their states {', '.join(joined)} are equal, so hydronet keeps one state for "
-            "them. Put an orifice between them if they should differ."), stacklevel=2)
+            f"{' and '.join(instances)} are joined directly ({origin.item} at "
+            f"{origin.location}, no resistance between them); their states "
+            f"{', '.join(joined)} are equal, so hydronet keeps one state for them. Put an "
+            "orifice between them if they should differ."), stacklevel=2)
 
 
 def _hint(context):

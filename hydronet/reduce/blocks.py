@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import sympy
 
+from ..errors import StructureError
 from .derivatives import differentiate
 from .reduced import Assignment, ImplicitBlock
 from .structure import linear_coefficient
@@ -96,5 +97,17 @@ def closed_form(block: ImplicitBlock):
     (residual, origin), = block.residuals
     full = substitute_inner(residual, block.inner)
     coefficient = differentiate(full, tear)
+    if coefficient == 0 or coefficient.is_zero:
+        # Fix: a linear loop whose equations are linearly dependent used to give
+        # 'tear := zoo' (complex infinity) and a "successful" run of garbage.
+        origins = block.origins
+        listed = "\n    ".join(f"{o}{(' ' + repr(o.text)) if o.text else ''}" for o in origins)
+        raise StructureError(
+            f"the equations of a linear algebraic loop in {', '.join(map(str, block.tearing))} "
+            f"and {', '.join(str(a.target) for a in block.inner) or 'nothing else'} are linearly "
+            "dependent, so they do not determine these variables:\n    " + listed,
+            location=origin.location, instance=origin.instance,
+            fix="one of these equations repeats (or contradicts) the others; replace it by "
+                "the law that is missing")
     rest = full.xreplace({tear: sympy.Integer(0)})
     return Assignment(tear, -rest / coefficient, origin)

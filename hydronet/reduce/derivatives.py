@@ -50,7 +50,11 @@ def expand_derivatives(flat: FlatSystem) -> tuple[list, list]:
             if argument.is_Symbol and str(argument) in variables:
                 differentiated.setdefault(str(argument))
                 return der_symbol(str(argument))
-            if argument.has(Der):
+            # sympy replaces inner der() first, so a nested one shows up as a der(...)
+            # symbol (fix: it was then taken as a constant, and der(der(x) * x)
+            # silently became der(x)**2).
+            if argument.has(Der) or any(str(s).startswith("der(")
+                                        for s in argument.free_symbols):
                 raise StructureError("der() inside der() is not supported",
                                      location=origin.location, instance=origin.instance,
                                      fix="introduce a variable for the inner derivative")

@@ -55,6 +55,12 @@ def _report(equations, unknowns, assigned, incidence, graph, matching, context):
         high_index = _high_index_hint(equations, suspect_equations, context)
         what = (f"the system is over-determined: {summary}; these equations compete for the "
                 "same unknowns:\n    " + "\n    ".join(lines))
+        if free_unknowns:
+            # With as many equations as unknowns, some unknowns are then left with no
+            # equation: name them too (fix: the report only listed the equations).
+            left = [f"{context['display'](u)} (from {context['origin_of'](u)})"
+                    for u in free_unknowns[:12]]
+            what += "\n  while nothing determines:\n    " + "\n    ".join(left)
         fix = high_index or ("remove a redundant equation, or check that no variable is set "
                              "twice (e.g. a pressure fixed by a source AND a volume)")
         raise StructureError(what, location=equations[suspect_equations[0]][1].location,

@@ -102,11 +102,20 @@ class ScipyBackend:
         outputs = self.outputs
         n = len(self.generated.output_names)
         result = np.empty((len(t), n))
+        # The first point where an observable cannot be computed, as a failure
+        # (t, x, message) for the caller (fix: since derivatives() skips the
+        # observables it does not need, outputs() can fail where the integration did
+        # not, and the run "succeeded" with NaN columns).
+        self.output_failure = None
         for k in range(len(t)):
             try:
                 result[k] = outputs(t[k], X[k], p, w)
-            except (ArithmeticError, ValueError):
-                result[k] = np.nan  # only after a failure, at the failing point
+            except (ArithmeticError, ValueError) as error:
+                result[k] = np.nan
+                if self.output_failure is None:
+                    self.output_failure = (float(t[k]), np.array(X[k], dtype=float),
+                                           f"outputs: the model raised {type(error).__name__}: "
+                                           f"{error}")
         return result
 
 

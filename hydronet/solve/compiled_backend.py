@@ -1,0 +1,266 @@
+"""The compiled backend: the generated module compiled with numba, integrated in machine code.
+
+Selected with ``model.compile(backend="compiled")``. It needs numba
+(``pip install numba``); without it the backend reports itself unavailable
+and everything runs on the ``scipy`` reference backend.
+
+What runs:
+
+* the generated functions ``derivatives``, ``jacobian`` and ``outputs``
+  (plain scalar code on ``math``, exactly the text of ``compiled.source``)
+  are compiled by numba with fixed signatures, so that they can be handed to
+  the integrator as function pointers;
+* method ``BDF`` is integrated by `compiled_bdf.integrate`, scipy's BDF
+  algorithm with the whole step loop in machine code, the analytic Jacobian
+  from the generated code, and (by default) CVODE's Newton convergence test
+  (see that module's docstring);
+* methods ``Radau`` and ``LSODA`` keep scipy's Python step loop, calling the
+  compiled functions (faster than the reference backend, but the step loop
+  is still Python);
+* outputs are evaluated over the whole trajectory in one compiled loop.
+
+Compilation cache: the generated source is written to
+``<cache>/numba/<key>/model_<key>.py`` (key: a hash of the source, this
+module's and numba's versions) and compiled with numba's on-disk cache next
+to it, so a second ``compile()`` of the same circuit, in this process or a
+later one, loads machine code instead of compiling. ``<cache>`` is
+``$HYDRONET_CACHE_DIR``, else ``$XDG_CACHE_HOME/hydronet``, else
+``~/.cache/hydronet``. Parameters are a run-time vector: changing them never
+recompiles. The integrator kernel itself is compiled once per machine (numba
+caches it beside hydronet or in numba's user cache).
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..codegen.python import GeneratedModel
+from ..results import SolverStatistics
+from .registry import register_backend
+from .scipy_backend import ScipyBackend
+
+BACKEND_VERSION = "1"
+NEWTON_MODES = ("rate_memory", "scipy")
+
+_COMPILED: dict = {}      # cache key -> compiled functions, for this process
+_LOCK = threading.Lock()
+
+
+def numba_available() -> bool:
+    """True when numba can be imported (checked without importing it)."""
+    return importlib.util.find_spec("numba") is not None
+
+
+def cache_folder() -> Path:
+    """The user cache folder of compiled models."""
+    explicit = os.environ.get("HYDRONET_CACHE_DIR")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(Path.home(), ".cache")
+    return Path(base) / "hydronet"
+
+
+def cache_key(generated: GeneratedModel) -> str:
+    import numba
+
+    from . import compiled_bdf
+    text = "\n".join([generated.source_hash, BACKEND_VERSION, compiled_bdf.KERNEL_VERSION,
+                      numba.__version__, sys.version.split()[0]])
+    return hashlib.sha256(text.encode()).hexdigest()[:24]
+
+
+class CompiledFunctions:
+    """The numba-compiled functions of one generated model."""
+
+    def __init__(self, derivatives, jacobian, outputs, source_file, seconds, from_cache):
+        self.derivatives = derivatives
+        self.jacobian = jacobian
+        self.outputs = outputs
+        self.source_file = source_file
+        self.seconds = seconds          # wall time of loading + compiling
+        self.from_cache = from_cache    # True when numba's disk cache had them all
+
+
+def _write_module(folder: Path, key: str, source: str) -> Path | None:
+    """The generated source as a file numba can cache against, or None if unwritable."""
+    path = folder / f"model_{key}.py"
+    try:
+        if path.is_file() and path.read_text() == source:
+            return path
+        folder.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=folder, suffix=".tmp")
+        with os.fdopen(handle, "w") as stream:
+            stream.write(source)
+        os.replace(temporary, path)  # atomic: concurrent sweep workers see a whole file
+        return path
+    except OSError:
+        return None
+
+
+def _load_module(path: Path, key: str):
+    """The generated module, registered in sys.modules (numba's cache finds it there)."""
+    name = f"hydronet_compiled_{key}"
+    module = sys.modules.get(name)
+    if module is not None:
+        return module
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)  # our own generated text, never user input
+    sys.modules[name] = module
+    return module
+
+
+def _compile(generated: GeneratedModel) -> CompiledFunctions:
+    """Compiled functions of a generated model: from this process, numba's disk cache,
+    or a fresh compilation."""
+    import numba
+
+    from . import compiled_bdf
+    key = cache_key(generated)
+    with _LOCK:
+        cached = _COMPILED.get(key)
+        if cached is not None:
+            return cached
+        started = time.perf_counter()
+        folder = cache_folder() / "numba" / key
+        path = _write_module(folder, key, generated.source)
+        if path is not None:
+            namespace = vars(_load_module(path, key))
+            use_cache = True
+        else:  # no writable cache folder: compile in memory
+            from ..codegen.module import load_namespace
+            namespace = load_namespace(generated.name, generated.source, generated.source_hash)
+            use_cache = False
+        # error_model "numpy": x / 0.0 is inf, as in the Python text, whose numbers are
+        # numpy float64 (read from x and p), not Python floats that would raise
+        options = {"cache": use_cache, "error_model": "numpy", "nogil": True}
+        functions = []
+        hits = 0
+        for name, signature in (("derivatives", compiled_bdf.RHS_SIGNATURE),
+                                ("jacobian", compiled_bdf.JACOBIAN_SIGNATURE),
+                                ("outputs", compiled_bdf.RHS_SIGNATURE)):
+            dispatcher = numba.njit(signature, **options)(namespace[name])
+            hits += int(bool(dispatcher.stats.cache_hits))
+            functions.append(dispatcher)
+        compiled = CompiledFunctions(*functions, source_file=path,
+                                     seconds=time.perf_counter() - started,
+                                     from_cache=use_cache and hits == 3)
+        _COMPILED[key] = compiled
+        return compiled
+
+
+class CompiledBackend(ScipyBackend):
+    """numba-compiled generated functions; BDF integrated by the compiled kernel.
+
+    newton: "rate_memory" (default; CVODE's convergence test) or "scipy"
+    (scipy's, which reproduces the reference backend's BDF step by step).
+    """
+
+    name = "compiled"
+
+    def __init__(self, generated: GeneratedModel, newton: str = "rate_memory"):
+        if newton not in NEWTON_MODES:
+            raise ValueError(f"newton must be one of {NEWTON_MODES}, got {newton!r}")
+        super().__init__(generated)  # the Python functions: parameters, start values, messages
+        self.python_derivatives = self.derivatives
+        self.python_jacobian = self.jacobian
+        self.python_outputs = self.outputs
+        from . import compiled_bdf
+        self._kernel = compiled_bdf
+        self.newton = newton
+        self.kernel_settings = {}  # overrides of compiled_bdf.DEFAULT_OPTIONS (experiments)
+        self.functions = _compile(generated)
+        self.compile_seconds = self.functions.seconds
+        self.derivatives = self.functions.derivatives  # used by the scipy-driven methods
+        self.jacobian = self.functions.jacobian
+        # the sparse LU's static structure, from the generated JACOBIAN_SPARSITY
+        self.pattern = compiled_bdf.elimination_pattern(len(generated.state_names),
+                                                        generated.jacobian_sparsity)
+
+    def integrate(self, p, x0, w, t_start, t_end, method, rtol, atol, max_step,
+                  output_times=None):
+        """Returns (t, X, statistics, failure) where failure is None or (t, x, message)."""
+        p = np.ascontiguousarray(p, dtype=float)
+        if not (isinstance(w, np.ndarray) and w.dtype == np.float64 and w.flags.c_contiguous):
+            w = np.ascontiguousarray(w, dtype=float)
+        x0 = np.ascontiguousarray(x0, dtype=float)
+        if method != "BDF" or x0.size == 0:
+            return super().integrate(p, x0, w, t_start, t_end, method, rtol, atol, max_step,
+                                     output_times)
+        kernel = self._kernel
+        atol_vector = np.array(np.broadcast_to(np.asarray(atol, dtype=float), x0.shape))
+        grid = (np.empty(0) if output_times is None
+                else np.ascontiguousarray(output_times, dtype=float))
+        options = (kernel.kernel_options(newton_mode=kernel.NEWTON_SCIPY) if self.newton == "scipy"
+                   else kernel.kernel_options(**self.kernel_settings))
+        started = time.perf_counter()
+        times, states, count, status, counts, t_failed, y_failed = kernel.integrate(
+            self.functions.derivatives, self.functions.jacobian, float(t_start), x0,
+            float(t_end), p, w, float(rtol), atol_vector,
+            np.inf if max_step is None else float(max_step), grid, options, *self.pattern)
+        statistics = SolverStatistics(method=method)
+        statistics.solve_seconds = time.perf_counter() - started
+        statistics.rhs_evaluations = int(counts[0])
+        statistics.jacobian_evaluations = int(counts[1])
+        statistics.lu_decompositions = int(counts[2])
+        statistics.steps = int(counts[3])
+        statistics.rejected_steps = int(counts[4])
+        failure = None
+        if status < 0:
+            message = kernel.STATUS_MESSAGES[int(status)]
+            raised = None
+            if status == kernel.MODEL_ERROR or status == kernel.NOT_FINITE or counts[5]:
+                # numba gives NaN where Python raises (math domain error): ask the Python
+                # text of the model at the failing point, as the reference backend would
+                raised = self._model_error_message(t_failed, y_failed, p, w)
+            if raised is not None:
+                message = raised
+            elif status == kernel.MODEL_ERROR:
+                message = "the model raised an exception in its compiled code"
+            failure = (float(t_failed), np.array(y_failed), message)
+        return times[:count].copy(), states[:count].copy(), statistics, failure
+
+    def _model_error_message(self, t, x, p, w) -> str | None:
+        """The exception the Python text of the model raises at (t, x), or None."""
+        for function in (self.python_derivatives, self.python_jacobian):
+            try:
+                function(float(t), np.array(x), p, np.array(w))
+            except (ArithmeticError, ValueError) as error:
+                return f"the model raised {type(error).__name__}: {error}"
+        return None
+
+    def evaluate_outputs(self, t, X, p, w) -> np.ndarray:
+        """Every observable at every row, in one compiled loop. As the reference
+        backend, the first row where one cannot be computed becomes
+        ``self.output_failure`` (t, x, message); numba gives NaN where Python
+        raises (math domain error), so a non-finite row is checked with the
+        Python text of the model."""
+        from . import compiled_bdf
+        p = np.ascontiguousarray(p, dtype=float)
+        w = np.ascontiguousarray(w, dtype=float)
+        t = np.ascontiguousarray(t, dtype=float)
+        X = np.ascontiguousarray(X, dtype=float).reshape(len(t), len(self.generated.state_names))
+        result = compiled_bdf.evaluate_rows(self.functions.outputs, t, X, p, w,
+                                            len(self.generated.output_names))
+        self.output_failure = None
+        bad = np.flatnonzero(~np.all(np.isfinite(result), axis=1))
+        for k in bad[:1]:
+            try:
+                self.python_outputs(float(t[k]), np.array(X[k]), p, np.array(w))
+            except (ArithmeticError, ValueError) as error:
+                self.output_failure = (float(t[k]), np.array(X[k], dtype=float),
+                                       f"outputs: the model raised {type(error).__name__}: "
+                                       f"{error}")
+                result[k] = np.nan
+        return result
+
+
+register_backend("compiled", CompiledBackend, available=numba_available)

@@ -1,0 +1,281 @@
+"""The compiled backend (numba functions + the compiled BDF kernel): it follows
+closed forms, reproduces the scipy reference backend's trajectories within
+solver tolerance (and scipy's BDF step by step with scipy's Newton test),
+caches its compilation, and fails the way the reference backend does.
+
+Skipped as a whole where numba is not installed: hydronet then runs on scipy.
+"""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("numba", reason="the compiled backend needs numba (pip install numba); "
+                                    "without it hydronet runs everything on scipy")
+
+import hydronet  # noqa: E402
+from hydronet.errors import SimulationError  # noqa: E402
+from hydronet.solve import backend_names, get_backend  # noqa: E402
+from hydronet.solve import compiled_backend, compiled_bdf  # noqa: E402
+from hydronet.solve.scipy_backend import ScipyBackend  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
+ORIFICE = ROOT / "circuits" / "examples" / "orifice_discharge.yaml"
+TAU = 0.5e-3 / (1.6e9 * 1e-11)   # V / (B G) of the orifice_discharge example: 31.25 ms
+
+SERIES_ORIFICES = """schema_version: 1
+circuit: series_orifices
+doc: A 1 L volume at 100 bar drains through two square-root orifices in series.
+fluid: {type: fluids/Liquid, bulk_modulus: 1.6 GPa}
+components:
+  volume: {type: hydraulic/Volume, V: 1 L, p0: 100 bar}
+  first:  {type: testparts/SquareRootOrifice, K: 2e-6}
+  second: {type: testparts/SquareRootOrifice, K: 1e-6}
+  tank:   {type: hydraulic/PressureSource, p: 1 bar}
+nodes:
+  inlet:  [volume.port, first.a]
+  middle: [first.b, second.a]
+  outlet: [second.b, tank.port]
+simulation: {t_end: 2 s, method: BDF, rtol: 1e-8, atol: 1e-6}
+"""
+
+
+@pytest.fixture(scope="module")
+def orifice():
+    return hydronet.load(ORIFICE).compile(backend="compiled")
+
+
+@pytest.fixture(scope="module")
+def series(tmp_path_factory):
+    path = tmp_path_factory.mktemp("series") / "series_orifices.yaml"
+    path.write_text(SERIES_ORIFICES)
+    model = hydronet.load(path, library_paths=[DATA])
+    return model.compile(backend="compiled"), model.compile(backend="scipy")
+
+
+def test_the_backend_is_registered_and_available():
+    assert "compiled" in backend_names()
+    assert get_backend("compiled") is compiled_backend.CompiledBackend
+
+
+@pytest.mark.parametrize("newton", ["rate_memory", "scipy"])
+def test_compiled_bdf_follows_the_closed_form(orifice, newton):
+    orifice.backend.newton = newton
+    try:
+        result = orifice.simulate(rtol=1e-8, output_interval="1 ms")
+    finally:
+        orifice.backend.newton = "rate_memory"
+    # p(t) = 1 bar + 99 bar exp(-t / tau) exactly (density at the upstream pressure
+    # cancels): rtol 1e-8 with atol 1e-6 x nominal 1e5 = 0.1 Pa leaves room for
+    # 1e-6 of 99 bar, as for the reference backend
+    exact = 1e5 + 99e5 * np.exp(-result.t / TAU)
+    assert np.allclose(result.t, np.arange(201) * 1e-3, rtol=0, atol=1e-15)
+    assert np.max(np.abs(result["chamber.p"] - exact)) < 1e-6 * 99e5
+    # the outputs (evaluated in one compiled loop) are the derivative's closed form too
+    assert np.allclose(result["der(chamber.p)"], -(result["chamber.p"] - 1e5) / TAU, rtol=1e-9)
+    statistics = result.statistics
+    assert statistics.method == "BDF" and statistics.steps > 10
+    assert statistics.rhs_evaluations > statistics.steps and statistics.jacobian_evaluations >= 1
+
+
+def test_scipy_newton_mode_reproduces_scipy_bdf_step_by_step(orifice):
+    """The kernel is scipy's BDF; with scipy's Newton test it takes the same steps."""
+    reference = hydronet.load(ORIFICE).compile(backend="scipy")
+    p = reference.parameter_vector()
+    x0 = reference.backend.initial_state(p)
+    atol = 1e-6 * np.array(reference.generated.state_nominals)
+    expected = reference.backend.integrate(p, x0, reference.backend.initial_work(p), 0.0, 0.2,
+                                           "BDF", 1e-8, atol, None, None)
+    orifice.backend.newton = "scipy"
+    try:
+        got = orifice.backend.integrate(p, x0, orifice.backend.initial_work(p), 0.0, 0.2, "BDF",
+                                        1e-8, atol, None, None)
+    finally:
+        orifice.backend.newton = "rate_memory"
+    (t_ref, x_ref, stats_ref, fail_ref), (t, x, stats, fail) = expected, got
+    assert fail_ref is None and fail is None
+    assert stats.steps == stats_ref.steps and len(t) == len(t_ref)
+    assert stats.rhs_evaluations == stats_ref.rhs_evaluations
+    assert stats.jacobian_evaluations == stats_ref.jacobian_evaluations
+    # the same steps; rounding differs in the last bits (sums in another order, step
+    # factors error ** (-1 / (k + 1))) and carries into the step times: measured 1.1e-9
+    # relative, held to the solver's rtol of 1e-8
+    assert np.allclose(t, t_ref, rtol=1e-8, atol=0)
+    assert np.allclose(x, x_ref, rtol=1e-8, atol=0)
+
+
+def test_nonlinear_loop_matches_the_reference_backend_and_the_hand_balance(series):
+    compiled, reference = series
+    fast = compiled.simulate(output_interval="20 ms")
+    slow = reference.simulate(output_interval="20 ms")
+    assert np.array_equal(fast.t, slow.t)
+    # both integrate to rtol 1e-8 (atol 0.1 Pa) with different Newton tests: they may
+    # differ by a few times the tolerance of the 100 bar state
+    assert np.max(np.abs(fast["volume.p"] - slow["volume.p"])) < 20 * 1e-8 * 100e5
+    # hand balance of the two orifices: K1^2 (p - p_m) = K2^2 (p_m - p_tank), so
+    # p_m = (K1^2 p + K2^2 p_tank) / (K1^2 + K2^2), from Newton in the compiled code
+    k1, k2 = 2e-6 ** 2, 1e-6 ** 2
+    middle = (k1 * fast["volume.p"] + k2 * 1e5) / (k1 + k2)
+    assert np.max(np.abs(fast["middle.p"] - middle)) < 1e-6 * 100e5
+    assert fast["volume.p"][-1] < 0.5 * fast["volume.p"][0]   # it did drain
+
+
+@pytest.mark.parametrize("method", ["Radau", "LSODA"])
+def test_other_methods_run_scipy_on_the_compiled_functions(series, method):
+    compiled, reference = series
+    fast = compiled.simulate(method=method, output_interval="50 ms")
+    slow = reference.simulate(method=method, output_interval="50 ms")
+    # the same scipy solver on the same arithmetic: the same steps, to rounding
+    assert fast.statistics.steps == slow.statistics.steps
+    assert np.allclose(fast["volume.p"], slow["volume.p"], rtol=1e-9, atol=0)
+
+
+def test_parameter_changes_do_not_recompile(orifice):
+    before = orifice.backend.functions
+    count = len(compiled_backend._COMPILED)
+    result = orifice.simulate(params={"chamber.V": "1 L"}, rtol=1e-8)
+    exact = 1e5 + 99e5 * np.exp(-result.t / (2 * TAU))   # tau doubles with V
+    assert np.max(np.abs(result["chamber.p"] - exact)) < 1e-6 * 99e5
+    assert orifice.backend.functions is before and len(compiled_backend._COMPILED) == count
+
+
+def test_a_second_compile_loads_machine_code_from_the_disk_cache(monkeypatch, tmp_path):
+    monkeypatch.setenv("HYDRONET_CACHE_DIR", str(tmp_path))
+    model = hydronet.load(DATA / "chain_rule_discharge.yaml", library_paths=[DATA])
+    first = model.compile(backend="compiled")
+    key = compiled_backend.cache_key(first.generated)
+    module_file = tmp_path / "numba" / key / f"model_{key}.py"
+    assert module_file.read_text() == first.source   # the cached text is the generated text
+    # forget everything this process holds, as a new process would
+    monkeypatch.delitem(compiled_backend._COMPILED, key)
+    monkeypatch.delitem(sys.modules, f"hydronet_compiled_{key}")
+    second = model.compile(backend="compiled")
+    assert second.backend.functions.from_cache
+    assert second.backend.functions is not first.backend.functions
+    a, b = first.simulate(), second.simulate()
+    assert np.array_equal(a["chamber.p"], b["chamber.p"])
+
+
+def test_a_model_without_states_runs(tmp_path):
+    compiled = hydronet.load(DATA / "nonlinear_loop.yaml",
+                             library_paths=[DATA]).compile(backend="compiled")
+    result = compiled.simulate()
+    k1, k2 = 2e-5 ** 2, 1e-5 ** 2    # the hand balance of nonlinear_loop.yaml
+    assert np.allclose(result["middle.p"], (k1 * 100e5 + k2 * 1e5) / (k1 + k2), rtol=1e-9)
+
+
+def test_a_math_domain_error_fails_as_on_the_reference_backend(tmp_path):
+    path = tmp_path / "decay.yaml"
+    path.write_text("schema_version: 1\ncircuit: decay\n"
+                    "components:\n  part: {type: testparts/SquareRootDecay}\n"
+                    "simulation: {t_end: 2 s}\n")
+    compiled = hydronet.load(path, library_paths=[DATA]).compile(backend="compiled")
+    # dx/dt = -(sqrt(x) + 1) from x = 1 reaches x = 0 at t* = 2 (1 - ln 2) = 0.6137 s,
+    # after which sqrt gets a negative argument: numba returns NaN where Python raises,
+    # and the backend reports Python's error at the point where it happened
+    t_star = 2 * (1 - math.log(2))
+    with pytest.raises(SimulationError) as caught:
+        compiled.simulate(rtol=1e-10, atol=1e-12)
+    error = caught.value
+    assert "math domain error" in str(error)
+    # the compiled BDF keeps halving its step towards x = 0 (scipy's answer to a NaN),
+    # so it stops at t*, to the integration's accuracy in time (1e-7 s, as below)
+    assert 0.5 < error.t_reached < t_star + 1e-7
+    partial = error.partial
+    assert partial.status == "failed" and partial.t[-1] == error.t_reached
+    x = partial["part.x"]
+    root = np.sqrt(x)
+    t_exact = 2 * (1 - root) - 2 * np.log(2 / (1 + root))   # the implicit closed form
+    assert np.max(np.abs(t_exact - partial.t)[x > 1e-3]) < 1e-7
+
+
+def test_infinite_derivatives_at_the_start_stop_the_run_with_a_simulation_error(tmp_path):
+    path = tmp_path / "empty_volume.yaml"
+    path.write_text("schema_version: 1\ncircuit: empty_volume\n"
+                    "components:\n"
+                    "  chamber: {type: hydraulic/Volume, V: 0, p0: 100 bar}\n"
+                    "  orifice: {type: hydraulic/LaminarOrifice, G: 1e-11 m^3/(s*Pa)}\n"
+                    "  tank: {type: hydraulic/PressureSource, p: 1 bar}\n"
+                    "nodes:\n  outlet: [chamber.port, orifice.a]\n"
+                    "  drain: [orifice.b, tank.port]\n"
+                    "simulation: {t_end: 0.1 s}\n")
+    # V = 0: dp/dt = B m_flow / (rho V) = -inf (numpy float64 arithmetic, as in the
+    # Python text, where p[k] are numpy numbers: x / 0.0 is inf, not an exception)
+    compiled = hydronet.load(path).compile(backend="compiled")
+    with pytest.raises(SimulationError) as caught:
+        compiled.simulate()
+    error = caught.value
+    assert "infinite or NaN at the start" in error.what
+    assert error.t_reached == 0.0 and error.partial["chamber.p"][0] == 100e5
+
+
+def test_the_dense_lu_of_the_kernel_solves_like_numpy():
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 5, 11, 30):
+        a = rng.normal(size=(n, n)) + np.diag(rng.uniform(-3, 3, n))
+        b = rng.normal(size=n)
+        lu, pivots = a.copy(), np.empty(n, dtype=np.int64)
+        assert compiled_bdf._lu_factor(lu, pivots)
+        x = b.copy()
+        compiled_bdf._lu_solve(lu, pivots, x)
+        # a backward-stable solve: the residual is rounding-sized
+        assert np.linalg.norm(a @ x - b) <= 1e-12 * np.linalg.norm(a) * np.linalg.norm(x) * n
+    singular = np.zeros((3, 3))
+    assert not compiled_bdf._lu_factor(singular, np.empty(3, dtype=np.int64))
+
+
+def test_the_sparse_lu_on_the_jacobian_pattern_solves_like_numpy():
+    rng = np.random.default_rng(3)
+    n = 12
+    # an arrow (a hub joined to every other state, as pump-fe-9's delivery volume)
+    # plus a few random couplings, with the hub first so that the ordering matters
+    entries = {(0, k) for k in range(n)} | {(k, 0) for k in range(n)}
+    entries |= {(int(i), int(j)) for i, j in rng.integers(0, n, size=(6, 2))}
+    order, lower_start, lower_rows, upper_start, upper_columns = \
+        compiled_bdf.elimination_pattern(n, sorted(entries))
+    assert order[-1] == 0 or len(lower_rows) < n * (n - 1) // 2   # the hub goes late
+    jacobian = np.zeros((n, n))
+    for i, j in entries:
+        jacobian[i, j] = rng.normal()
+    matrix = np.eye(n) - 0.3 * jacobian
+    b = rng.normal(size=n)
+    lu = matrix[np.ix_(order, order)].copy()
+    assert compiled_bdf._sparse_factor(lu, lower_start, lower_rows, upper_start, upper_columns)
+    x = b[order].copy()
+    compiled_bdf._sparse_solve(lu, lower_start, lower_rows, upper_start, upper_columns, x)
+    solution = np.empty(n)
+    solution[order] = x
+    assert np.allclose(solution, np.linalg.solve(matrix, b), rtol=1e-10, atol=1e-12)
+    # a zero pivot is refused (the kernel then uses the dense, pivoted LU)
+    swap = np.array([[0.0, 1.0], [1.0, 0.0]])
+    pattern = compiled_bdf.elimination_pattern(2, [(0, 1), (1, 0)])
+    assert not compiled_bdf._sparse_factor(swap[np.ix_(pattern[0], pattern[0])].copy(),
+                                           *pattern[1:])
+
+
+def test_scipy_backend_is_still_the_reference_and_untouched(orifice):
+    assert isinstance(orifice.backend, ScipyBackend)   # the compiled one extends it
+    assert hydronet.load(ORIFICE).compile(backend="scipy").backend.name == "scipy"
+
+
+@pytest.mark.slow
+def test_pump_fe_9_agrees_with_the_hand_written_numpy_baseline():
+    sys.path.insert(0, str(ROOT / "benchmarks" / "baselines"))
+    try:
+        import pump_fe_9_numpy as baseline
+    finally:
+        sys.path.pop(0)
+    compiled = hydronet.load(ROOT / "circuits" / "validation" / "pump_fe_9.yaml").compile(
+        backend="compiled")
+    result = compiled.simulate()          # 20001 points, dt = 1e-5 s, as the baseline
+    reference = baseline.run()
+    assert np.array_equal(result.t, reference["t"])
+    ours = baseline.metrics(result.t, result["delivery_volume.p"])
+    theirs = baseline.metrics(reference["t"], reference["p1"])
+    # BENCHMARKS.md / issue 5: mean p1 within 0.01 %, ripple (ptp) within 0.1 %
+    assert abs(ours["mean_p1"] / theirs["mean_p1"] - 1) < 1e-4
+    assert abs(ours["ptp_p1"] / theirs["ptp_p1"] - 1) < 1e-3
+    assert ours["f_dominant"] == theirs["f_dominant"] == 225.0
