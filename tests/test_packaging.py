@@ -4,6 +4,7 @@ Builds a wheel of this checkout, installs it into a fresh virtual
 environment (reusing this interpreter's dependencies), and simulates an
 example circuit from outside the checkout with it.
 """
+import os
 import subprocess
 import sys
 import venv
@@ -55,8 +56,9 @@ def test_installed_wheel_finds_the_builtin_library(wheel, tmp_path):
         "print(builtin_library())\n"
         f"result = hydronet.load({str(circuit)!r}).compile().simulate(t_end=0.01)\n"
         "print(result.final('chamber.p'))\n")
+    clean = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     completed = subprocess.run([str(python), "-c", script], capture_output=True, text=True,
-                               cwd=tmp_path, timeout=600)
+                               cwd=tmp_path, timeout=600, env=clean)
     assert completed.returncode == 0, completed.stderr[-3000:]
     library_folder, final_pressure = completed.stdout.split()
     assert "site-packages" in library_folder and "builtin_components" in library_folder
