@@ -190,62 +190,78 @@ def main(argv=None) -> int:
                                                   "numba", "setup")},
                  "warm_from_cache": all(w["from_cache"] for w in warm)}
 
-    # --- baselines
+    # --- the rows, run round-robin (run k of every row, then run k + 1), so that
+    # a burst of load on the shared machine hits every row alike
+    runners = []   # (label, run() -> dict, setup, how many runs, outputs column?)
     if not args.no_numpy:
-        rows.append(_row("numpy + scipy BDF", [pump_fe_9_numpy.run() for _ in range(runs)]))
-        baselines["numpy"] = rows[-1]
+        runners.append(("numpy + scipy BDF", pump_fe_9_numpy.run, None, runs, False))
     try:
         import pump_fe_9_casadi
     except ImportError as error:
         print(f"note: CasADi baseline skipped ({error}); pip install casadi")
     else:
         used = pump_fe_9_casadi.run()["jit"]  # warm-up; tells if jit worked
-        label = "CasADi CVODES" + (" jit" if used else " (no jit)")
-        rows.append(_row(label, [pump_fe_9_casadi.run() for _ in range(runs)]))
-        baselines["casadi"] = rows[-1]
-
-    # --- hydronet
-    hydronet_rows = []
+        runners.append(("CasADi CVODES" + (" jit" if used else " (no jit)"),
+                        pump_fe_9_casadi.run, None, runs, False))
+    main_label = None
     if have_compiled:
         compiled = hydronet.load(CIRCUIT).compile(backend="compiled")
         compiled.simulate()  # warm-up (first call of the kernel)
-        results = [_hydronet_run(compiled) for _ in range(runs)]
-        outputs = statistics.median(r["outputs_seconds"] for r in results)
-        rows.append(_row("hydronet compiled", results, setup["warm"]["setup"], outputs))
-        hydronet_rows.append(rows[-1])
-        main_row = rows[-1]
-        compiled.backend.newton = "scipy"
-        results = [_hydronet_run(compiled) for _ in range(runs)]
-        compiled.backend.newton = "rate_memory"
-        rows.append(_row("hydronet compiled, scipy Newton", results, setup["warm"]["setup"]))
-        hydronet_rows.append(rows[-1])
-        rows.append(_row("hydronet numba + scipy BDF",
-                         [_scipy_loop_on_numba(compiled) for _ in range(runs)]))
-        hydronet_rows.append(rows[-1])
+        warm_setup = setup["warm"]["setup"]
+        main_label = "hydronet compiled"
+
+        def scipy_newton():
+            compiled.backend.newton = "scipy"
+            try:
+                return _hydronet_run(compiled)
+            finally:
+                compiled.backend.newton = "rate_memory"
+
+        runners += [(main_label, lambda: _hydronet_run(compiled), warm_setup, runs, True),
+                    ("hydronet compiled, scipy Newton", scipy_newton, warm_setup, runs, False),
+                    ("hydronet numba + scipy BDF", lambda: _scipy_loop_on_numba(compiled),
+                     None, runs, False)]
         try:
             import sksundae  # noqa: F401
         except ImportError:
             print("note: scikit-sundae row skipped (pip install scikit-sundae)")
         else:
-            rows.append(_row("sksundae CVODE + numba",
-                             [_sksundae_on_numba(compiled) for _ in range(runs)]))
+            runners.append(("sksundae CVODE + numba", lambda: _sksundae_on_numba(compiled),
+                            None, runs, False))
     else:
-        main_row = None
         print("note: numba is not installed: the compiled backend is not available "
               "(pip install numba); only the scipy reference backend runs")
     if not args.no_reference:
         started = time.perf_counter()
         reference = hydronet.load(CIRCUIT).compile(backend="scipy")
         reference_setup = time.perf_counter() - started
-        results = [_hydronet_run(reference) for _ in range(min(runs, 3))]
-        rows.append(_row(f"hydronet scipy (reference, {min(runs, 3)} runs)", results,
-                         reference_setup,
-                         statistics.median(r["outputs_seconds"] for r in results)))
-        hydronet_rows.append(rows[-1])
+        count = min(runs, 3)
+        runners.append((f"hydronet scipy (reference, {count} runs)",
+                        lambda: _hydronet_run(reference), reference_setup, count, True))
+    collected = {label: [] for label, *_ in runners}
+    for k in range(runs):
+        for label, run, _, count, _ in runners:
+            if k < count:
+                collected[label].append(run())
+    main_row = None
+    hydronet_rows = []
+    for label, _, setup_seconds, _, with_outputs in runners:
+        results = collected[label]
+        outputs = (statistics.median(r["outputs_seconds"] for r in results) if with_outputs
+                   else None)
+        rows.append(_row(label, results, setup_seconds, outputs))
+        if label.startswith("numpy"):
+            baselines["numpy"] = rows[-1]
+        elif label.startswith("CasADi"):
+            baselines["casadi"] = rows[-1]
+        elif label.startswith("hydronet"):
+            hydronet_rows.append(rows[-1])
+        if label == main_label:
+            main_row = rows[-1]
 
     # --- table
     print(f"pump-fe-9, t in [0, {spec.T_END}] s, rtol {spec.RTOL:g}, atol {spec.ATOL:g} Pa, "
-          f"20001 output points, median of {runs} runs")
+          f"20001 output points, median of {runs} runs (round-robin)")
     head = (f"{'row':<34} {'solve s':>8} {'setup s':>8} {'outputs s':>9} {'/numpy':>7} "
             f"{'/CasADi':>7} {'nfev':>6} {'njev':>5} {'steps':>6} {'mean p1 bar':>12} "
             f"{'ptp p1 bar':>10} {'f Hz':>6}")

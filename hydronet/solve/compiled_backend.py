@@ -56,7 +56,10 @@ _LOCK = threading.Lock()
 
 def numba_available() -> bool:
     """True when numba can be imported (checked without importing it)."""
-    return importlib.util.find_spec("numba") is not None
+    try:
+        return importlib.util.find_spec("numba") is not None
+    except (ImportError, ValueError):  # a broken or blocked installation
+        return False
 
 
 def cache_folder() -> Path:

@@ -22,21 +22,32 @@ differ, chosen by ``newton_mode``:
     sqrt(rtol)))`` on the estimated remaining error). With this mode the
     kernel reproduces scipy's BDF step by step (up to rounding).
 
-``NEWTON_RATE_MEMORY`` (1)
-    the convergence test of SUNDIALS CVODE (Hindmarsh et al., ACM TOMS 31,
+``NEWTON_RATE_MEMORY`` (1, the default)
+    the Newton iteration of SUNDIALS CVODE (Hindmarsh et al., ACM TOMS 31,
     2005, section 2.1): the rate of convergence ``crate`` is remembered from
     step to step (reset to 1 when the iteration matrix is refactorised), so
     that a step may be accepted after one Newton iteration when
     ``error_const[k] * |dy| * min(1, crate) <= 0.1``, that is when the
-    remaining Newton error is a tenth of the local error the step is allowed.
-    The iteration diverges when a correction is more than twice the last.
+    remaining Newton error is a tenth of the local error the step is allowed;
+    the iteration diverges when a correction is more than twice the last.
+    The matrix ``I - c J`` is not refactorised at every change of h (as
+    scipy does) but when c = h / alpha_k moved by more than 30 % or after 20
+    steps (CVODE's rules), and a stale c is corrected by CVODE's factor
+    2 / (1 + c / c_factorised); each refactorisation takes a fresh Jacobian.
     Accuracy is still controlled by the error test, as in CVODE.
 
-The iteration matrix ``I - c J`` is factorised with a dense LU with partial
-pivoting written here (the systems are small); ``J`` is the analytic
-Jacobian from the generated code, evaluated only when Newton fails to
-converge with the current one (scipy's strategy), never by finite
-differences.
+``J`` is always the analytic Jacobian of the generated code (never finite
+differences: a trapped chamber has an all-zero column, on which differences
+probe absurd pressures). ``I - c J`` is factorised by a sparse LU on the
+static pattern of the generated ``JACOBIAN_SPARSITY`` (`elimination_pattern`:
+minimum-degree order, fill computed once, no pivoting), or, when a pivot is
+small against its column, by the dense LU with partial pivoting.
+
+A model that raises, or whose derivatives are not finite, is handled as the
+reference backend does: a non-finite right-hand side inside Newton makes the
+step smaller (scipy's answer) and the point is remembered, so that a run that
+then fails reports where the model broke; numba returns NaN where the Python
+text raises (math domain error), and the backend asks the Python text there.
 
 Status codes returned by `integrate`: 1 finished, -1 step size too small,
 -2 a state became infinite or NaN, -3 the model raised an exception, -4 the
@@ -49,7 +60,8 @@ import math
 import numpy as np
 from numba import njit, types
 
-__all__ = ["integrate", "evaluate_rows", "kernel_options", "DEFAULT_OPTIONS", "RHS_SIGNATURE", "JACOBIAN_SIGNATURE", "NEWTON_SCIPY",
+__all__ = ["integrate", "evaluate_rows", "elimination_pattern", "kernel_options",
+           "DEFAULT_OPTIONS", "RHS_SIGNATURE", "JACOBIAN_SIGNATURE", "NEWTON_SCIPY",
            "NEWTON_RATE_MEMORY", "STATUS_MESSAGES", "KERNEL_VERSION"]
 
 KERNEL_VERSION = "1"
@@ -116,11 +128,33 @@ def _rms(values, scale):
 
 
 @njit(cache=True)
+def _weighted_rms(values, weight):
+    """RMS of values * weight (weight = 1 / scale: no division in the hot loop)."""
+    total = 0.0
+    for i in range(values.size):
+        q = values[i] * weight[i]
+        total += q * q
+    return math.sqrt(total / values.size)
+
+
+@njit(cache=True)
 def _all_finite(values):
     for i in range(values.size):
         if not math.isfinite(values[i]):
             return False
     return True
+
+
+@njit(cache=True)
+def _guarded(function, t, y, p, w, fallback):
+    """(function(t, y, p, w), True), or (fallback, False) when the model raises.
+    One place for the kernel's exception handling: numba catches the model's
+    exception here, and the kernel reports it as MODEL_ERROR with where it
+    happened, keeping what it computed."""
+    try:
+        return function(t, y, p, w), True
+    except Exception:
+        return fallback, False
 
 
 @njit(cache=True)
@@ -284,11 +318,12 @@ def _compute_r(order, factor, out):
 
 
 @njit(cache=True)
-def _change_d(d, order, factor, r, u, ru, scratch):
-    """D[:order+1] <- (R(factor) U)^T D[:order+1] (scipy's change_D), in place."""
+def _change_d(d, order, factor, r, u_table, ru, scratch):
+    """D[:order+1] <- (R(factor) U)^T D[:order+1] (scipy's change_D), in place;
+    u_table[order] holds U = R(1) of each order, computed once."""
     size = order + 1
     _compute_r(order, factor, r)
-    _compute_r(order, 1.0, u)
+    u = u_table[order]
     for i in range(size):
         for j in range(size):
             total = 0.0
@@ -372,7 +407,10 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     newton_tol = max(10.0 * EPS / rtol, min(0.03, math.sqrt(rtol)))
 
     r = np.empty((MAX_ORDER + 1, MAX_ORDER + 1))
-    u = np.empty((MAX_ORDER + 1, MAX_ORDER + 1))
+    u_table = np.zeros((MAX_ORDER + 1, MAX_ORDER + 1, MAX_ORDER + 1))
+    for k in range(1, MAX_ORDER + 1):
+        _compute_r(k, 1.0, u_table[k])
+    weight = np.empty(n)
     ru = np.empty((MAX_ORDER + 1, MAX_ORDER + 1))
     scratch = np.empty((MAX_ORDER + 3, n))
     lu = np.empty((n, n))
@@ -392,9 +430,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     t = t0
     y = y0.copy()
     # --- first derivative, Jacobian and step (scipy's select_initial_step) ---
-    try:
-        f = fun(t, y, p, w)
-    except Exception:
+    f, ok = _guarded(fun, t, y, p, w, y0)
+    if not ok:
         return times, states, count, MODEL_ERROR, statistics, t, y.copy()
     statistics[0] += 1
     if not _all_finite(f):
@@ -408,9 +445,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, interval)
     y1 = y + h0 * f
-    try:
-        f1 = fun(t + h0, y1, p, w)
-    except Exception:
+    f1, ok = _guarded(fun, t + h0, y1, p, w, y0)
+    if not ok:
         return times, states, count, MODEL_ERROR, statistics, t + h0, y1
     statistics[0] += 1
     d2 = _rms(f1 - f, scale) / h0
@@ -419,9 +455,9 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     else:
         h1 = (0.01 / max(d1, d2)) ** 0.5
     h_abs = min(100.0 * h0, h1, interval, max_step)
-    try:
-        jacobian = jac(t, y, p, w)
-    except Exception:
+    no_jacobian = np.zeros((n, n))
+    jacobian, ok = _guarded(jac, t, y, p, w, no_jacobian)
+    if not ok:
         return times, states, count, MODEL_ERROR, statistics, t, y.copy()
     statistics[1] += 1
 
@@ -448,11 +484,11 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
         # ------------------------------------------------ one step (scipy _step_impl)
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h_abs > max_step:
-            _change_d(d, order, max_step / h_abs, r, u, ru, scratch)
+            _change_d(d, order, max_step / h_abs, r, u_table, ru, scratch)
             h_abs = max_step
             n_equal_steps = 0
         elif h_abs < min_step:
-            _change_d(d, order, min_step / h_abs, r, u, ru, scratch)
+            _change_d(d, order, min_step / h_abs, r, u_table, ru, scratch)
             h_abs = min_step
             n_equal_steps = 0
         current_jac = False
@@ -468,7 +504,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             t_new = t + h_abs
             if t_new - t_bound > 0.0:
                 t_new = t_bound
-                _change_d(d, order, abs(t_new - t) / h_abs, r, u, ru, scratch)
+                _change_d(d, order, abs(t_new - t) / h_abs, r, u_table, ru, scratch)
                 n_equal_steps = 0
                 if newton_mode == NEWTON_SCIPY:
                     lu_valid = False
@@ -480,6 +516,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                     total += d[j, i]
                 y_predict[i] = total
                 scale[i] = atol[i] + rtol * abs(total)
+                weight[i] = 1.0 / scale[i]
             for i in range(n):
                 total = 0.0
                 for j in range(1, order + 1):
@@ -494,9 +531,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             while not converged:
                 if (newton_mode == NEWTON_RATE_MEMORY and not lu_valid and not current_jac
                         and steps_since_jacobian >= steps_between_jacobians):
-                    try:
-                        jacobian = jac(t_new, y_predict, p, w)
-                    except Exception:
+                    jacobian, ok = _guarded(jac, t_new, y_predict, p, w, no_jacobian)
+                    if not ok:
                         model_failed = True
                         break
                     statistics[1] += 1
@@ -529,7 +565,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                             lu[i, i] += 1.0
                         lu_valid = _lu_factor(lu, pivots)
                     c_factorised = c
-                    rate_memory = 1.0
+                    rate_memory = 1.0  # CVODE: a new matrix, a new rate estimate
                     steps_since_factorisation = 0
                     if not lu_valid:
                         break  # singular iteration matrix: treat as no convergence
@@ -542,9 +578,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                 n_iter = 0
                 for k in range(NEWTON_MAXITER):
                     n_iter = k + 1
-                    try:
-                        f = fun(t_new, y_new, p, w)
-                    except Exception:
+                    f, ok = _guarded(fun, t_new, y_new, p, w, y0)
+                    if not ok:
                         model_failed = True
                         break
                     statistics[0] += 1
@@ -573,7 +608,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                         stale = 2.0 / (1.0 + c / c_factorised)
                         for i in range(n):
                             dy[i] *= stale
-                    dy_norm = _rms(dy, scale)
+                    dy_norm = _weighted_rms(dy, weight)
                     if newton_mode == NEWTON_SCIPY:
                         rate = -1.0 if dy_norm_old < 0.0 else dy_norm / dy_norm_old
                         if rate >= 0.0 and (rate >= 1.0 or rate ** (NEWTON_MAXITER - k)
@@ -604,9 +639,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                 if not converged:
                     if current_jac:
                         break
-                    try:
-                        jacobian = jac(t_new, y_predict, p, w)
-                    except Exception:
+                    jacobian, ok = _guarded(jac, t_new, y_predict, p, w, no_jacobian)
+                    if not ok:
                         model_failed = True
                         break
                     statistics[1] += 1
@@ -627,7 +661,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             if not converged:
                 factor = 0.5
                 h_abs *= factor
-                _change_d(d, order, factor, r, u, ru, scratch)
+                _change_d(d, order, factor, r, u_table, ru, scratch)
                 n_equal_steps = 0
                 lu_valid = False
                 statistics[4] += 1
@@ -635,12 +669,13 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             safety = 0.9 * (2 * NEWTON_MAXITER + 1) / (2 * NEWTON_MAXITER + n_iter)
             for i in range(n):
                 scale[i] = atol[i] + rtol * abs(y_new[i])
+                weight[i] = 1.0 / scale[i]
                 error[i] = error_const[order] * correction[i]
-            error_norm = _rms(error, scale)
+            error_norm = _weighted_rms(error, weight)
             if error_norm > 1.0:
                 factor = max(MIN_FACTOR, safety * error_norm ** (-1.0 / (order + 1)))
                 h_abs *= factor
-                _change_d(d, order, factor, r, u, ru, scratch)
+                _change_d(d, order, factor, r, u_table, ru, scratch)
                 n_equal_steps = 0
                 statistics[4] += 1
             else:
@@ -677,13 +712,13 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             if order > 1:
                 for i in range(n):
                     error[i] = error_const[order - 1] * d[order, i]
-                error_m_norm = _rms(error, scale)
+                error_m_norm = _weighted_rms(error, weight)
             else:
                 error_m_norm = np.inf
             if order < MAX_ORDER:
                 for i in range(n):
                     error[i] = error_const[order + 1] * d[order + 2, i]
-                error_p_norm = _rms(error, scale)
+                error_p_norm = _weighted_rms(error, weight)
             else:
                 error_p_norm = np.inf
             best = -1
@@ -697,7 +732,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             order += best - 1
             factor = min(MAX_FACTOR, safety * best_factor)
             h_abs *= factor
-            _change_d(d, order, factor, r, u, ru, scratch)
+            _change_d(d, order, factor, r, u_table, ru, scratch)
             n_equal_steps = 0
             if newton_mode == NEWTON_SCIPY:
                 lu_valid = False

@@ -256,9 +256,72 @@ def test_the_sparse_lu_on_the_jacobian_pattern_solves_like_numpy():
                                            *pattern[1:])
 
 
+def test_without_numba_the_backend_says_so_and_scipy_runs_everything(monkeypatch):
+    import importlib.util
+
+    from hydronet.errors import HydronetError
+    real_find_spec = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *args: None if name == "numba" else real_find_spec(name, *args))
+    assert not compiled_backend.numba_available()
+    assert "compiled" not in backend_names() and "scipy" in backend_names()
+    with pytest.raises(HydronetError, match="'compiled' is not installed"):
+        hydronet.load(ORIFICE).compile(backend="compiled")
+    result = hydronet.load(ORIFICE).compile(backend="scipy").simulate(rtol=1e-8)
+    exact = 1e5 + 99e5 * np.exp(-result.t / TAU)
+    assert np.max(np.abs(result["chamber.p"] - exact)) < 1e-6 * 99e5
+
+
 def test_scipy_backend_is_still_the_reference_and_untouched(orifice):
     assert isinstance(orifice.backend, ScipyBackend)   # the compiled one extends it
     assert hydronet.load(ORIFICE).compile(backend="scipy").backend.name == "scipy"
+
+
+def _agreement(path):
+    """Largest difference of any state between the two backends, relative to its range,
+    on a common grid of 201 points."""
+    model = hydronet.load(path)
+    reference = model.compile(backend="scipy")
+    compiled = model.compile(backend="compiled")
+    t_end = model.flat.simulation.t_end
+    slow = reference.simulate(output_interval=t_end / 200)
+    fast = compiled.simulate(output_interval=t_end / 200)
+    assert np.array_equal(slow.t, fast.t)
+    worst = 0.0
+    for name in slow.state_names:
+        scale = max(np.ptp(slow[name]), np.max(np.abs(slow[name])) * 1e-6, 1e-300)
+        worst = max(worst, np.max(np.abs(fast[name] - slow[name])) / scale)
+    return worst
+
+
+# Circuits of the library's examples with what this backend must compile: stick-slip
+# friction and end stops (conditionals), servo valves, a PID with anti-windup.
+FEATURE_CIRCUITS = ["mechanical_karnopp_sine.yaml", "valve_servo_four_way.yaml",
+                    "control_pid.yaml", "mechanical_end_stops.yaml"]
+
+
+@pytest.mark.parametrize("name", FEATURE_CIRCUITS)
+def test_library_examples_follow_the_reference_backend(name):
+    path = ROOT / "circuits" / "examples" / name
+    if not path.is_file():
+        pytest.skip(f"{name} is not in circuits/examples any more")
+    # two BDF codes (scipy's Newton test and CVODE's) on the same equations at the
+    # circuit's own rtol (1e-8 .. 1e-9): measured 2e-10 .. 6e-8 of a state's range
+    # (their global errors); a wrongly compiled expression would differ by order 1
+    assert _agreement(path) < 1e-5
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", sorted(p for p in (ROOT / "circuits").glob("*/*.yaml")
+                                        if p.name != "pump_fe_9.yaml"),
+                         ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_every_circuit_of_the_repository_follows_the_reference_backend(path):
+    # measured: at most 1.0e-6 of a state's range (the Helmholtz resonator at rtol
+    # 1e-9 over 0.06 s of oscillation, and the active valve command), most below 1e-7.
+    # pump_fe_9 is checked against its hand-written baseline below instead: its
+    # chamber pressures jump by 140 bar within microseconds, so the pointwise
+    # difference on a coarse grid measures the timing of the jumps (8.6e-5 of range)
+    assert _agreement(path) < 1e-4
 
 
 @pytest.mark.slow
