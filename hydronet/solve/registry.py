@@ -2,6 +2,8 @@
 that integrates it; `scipy` is the reference and is always there."""
 from __future__ import annotations
 
+import os
+
 from ..errors import HydronetError, did_you_mean
 
 _BACKENDS: dict = {}
@@ -28,4 +30,9 @@ def get_backend(name: str):
 
 
 def default_backend() -> str:
-    return "scipy"
+    """HYDRONET_BACKEND if set, else the compiled backend where it is installed,
+    else scipy (the reference, always there)."""
+    chosen = os.environ.get("HYDRONET_BACKEND")
+    if chosen:
+        return chosen
+    return "compiled" if "compiled" in backend_names() else "scipy"

@@ -43,7 +43,15 @@ class ScipyBackend:
 
     def integrate(self, p, x0, w, t_start, t_end, method, rtol, atol, max_step,
                   output_times=None):
-        """Returns (t, X, statistics, failure) where failure is None or (t, x, message)."""
+        """Returns (t, X, statistics, failure) where failure is None or (t, x, message).
+
+        Non-finite values are detected and reported here, so numpy's warnings
+        about them are silenced."""
+        with np.errstate(all="ignore"):
+            return self._integrate(p, x0, w, t_start, t_end, method, rtol, atol, max_step,
+                                   output_times)
+
+    def _integrate(self, p, x0, w, t_start, t_end, method, rtol, atol, max_step, output_times):
         derivatives, jacobian = self.derivatives, self.jacobian
 
         def fun(t, x):
@@ -67,6 +75,13 @@ class ScipyBackend:
         solver = None
         statistics = SolverStatistics(method=method)
         try:
+            start = fun(t_start, np.array(x0, dtype=float))
+            if not np.all(np.isfinite(start)):
+                bad = [self.generated.state_names[k] for k in np.flatnonzero(~np.isfinite(start))]
+                failure = (t_start, np.array(x0, dtype=float),
+                           "the derivatives at the start are not finite for "
+                           f"{', '.join(bad[:5])} (a zero volume, mass or inertia?)")
+                return np.array(times), np.array(values), statistics, failure
             solver = METHODS[method](fun, t_start, np.array(x0, dtype=float), t_end, **options)
             next_output = 1
             while solver.status == "running":
@@ -91,6 +106,10 @@ class ScipyBackend:
         except ModelFunctionError as error:
             failure = (error.t, error.x, f"the model raised {type(error.error).__name__}: "
                                          f"{error.error}")
+        except ValueError as error:  # scipy's LU refuses a non-finite Jacobian
+            failure = (solver.t if solver else t_start,
+                       solver.y.copy() if solver else np.array(x0, dtype=float),
+                       f"the solver could not continue: {error}")
         statistics.solve_seconds = time.perf_counter() - started
         if solver is not None:
             statistics.rhs_evaluations = solver.nfev
@@ -99,6 +118,10 @@ class ScipyBackend:
         return np.array(times), np.array(values), statistics, failure
 
     def evaluate_outputs(self, t, X, p, w) -> np.ndarray:
+        with np.errstate(all="ignore"):
+            return self._evaluate_outputs(t, X, p, w)
+
+    def _evaluate_outputs(self, t, X, p, w) -> np.ndarray:
         outputs = self.outputs
         n = len(self.generated.output_names)
         result = np.empty((len(t), n))
