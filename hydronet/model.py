@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .cache import load_generated, store_generated
 from .codegen import GeneratedModel, generate
 from .errors import AlgebraicLoopError, Location, ParameterError, SimulationError, did_you_mean
 from .lang.library import Library, builtin_library
@@ -63,8 +64,14 @@ class Model:
         return reduce_system(self.flat)
 
     def compile(self, backend: str | None = None) -> "CompiledModel":
-        reduced = self.reduce()
-        generated = generate(reduced, self.describe_file)
+        """Reduce and generate (or take both from the cache), then load the backend."""
+        cached = load_generated(self.flat)
+        if cached is None:
+            reduced = self.reduce()
+            generated = generate(reduced, self.describe_file)
+            store_generated(self.flat, reduced, generated)
+        else:
+            reduced, generated = cached
         return CompiledModel(self, reduced, generated, backend or default_backend())
 
 

@@ -42,6 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..cache import cache_folder
 from ..codegen.python import GeneratedModel
 from ..results import SolverStatistics
 from .registry import register_backend
@@ -60,15 +61,6 @@ def numba_available() -> bool:
         return importlib.util.find_spec("numba") is not None
     except (ImportError, ValueError):  # a broken or blocked installation
         return False
-
-
-def cache_folder() -> Path:
-    """The user cache folder of compiled models."""
-    explicit = os.environ.get("HYDRONET_CACHE_DIR")
-    if explicit:
-        return Path(explicit)
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(Path.home(), ".cache")
-    return Path(base) / "hydronet"
 
 
 def cache_key(generated: GeneratedModel) -> str:
