@@ -18,6 +18,7 @@ from ..errors import Location, SchemaError, StructureError, did_you_mean
 from ..units import check_si, looks_like_quantity, to_si
 from .expressions import TIME, parse_equation, parse_expression
 from .schema import EquationSpec, FileSpec, PortSpec
+from .tables import build_table, interp, interp_periodic, table_calls
 from .source import Mapping, Sequence
 
 
@@ -50,6 +51,17 @@ class Parameter:
     max: float | None
     doc: str
     structural: bool
+    location: Location
+
+
+@dataclass(frozen=True)
+class Table:
+    """A declared table: its default points (a TableData, SI) and column units."""
+
+    name: str
+    units: tuple
+    data: Any
+    doc: str
     location: Location
 
 
@@ -112,6 +124,7 @@ class Definition:
     extends: list = field(default_factory=list)
     ports: dict = field(default_factory=dict)
     parameters: dict = field(default_factory=dict)
+    tables: dict = field(default_factory=dict)
     variables: dict = field(default_factory=dict)
     equations: list = field(default_factory=list)
     components: dict = field(default_factory=dict)
@@ -179,6 +192,7 @@ def _merge(child: Definition, parent: Definition, location: Location) -> None:
         raise SchemaError(f"cannot extend the composite '{parent.type_name}'", location=location)
     child.ports.update(parent.ports)
     child.parameters.update(parent.parameters)
+    child.tables.update(parent.tables)
     child.variables.update(parent.variables)
     child.equations.extend(parent.equations)
     child.components.update(parent.components)
@@ -188,7 +202,8 @@ def _merge(child: Definition, parent: Definition, location: Location) -> None:
 
 def _add_own(definition: Definition, spec: FileSpec, raw: Mapping) -> None:
     sections = {key: raw.get(key, Mapping()) for key in
-                ("ports", "parameters", "variables", "components", "nodes", "functions")}
+                ("ports", "parameters", "tables", "variables", "components", "nodes",
+                 "functions")}
 
     def where(section: str, key: str) -> Location:
         mapping = sections[section]
@@ -220,6 +235,21 @@ def _add_own(definition: Definition, spec: FileSpec, raw: Mapping) -> None:
         definition.parameters[parameter_name] = Parameter(
             parameter_name, parameter.unit, parameter.default, parameter.min, parameter.max,
             parameter.doc or (inherited.doc if inherited else ""), parameter.structural, location)
+
+    for table_name, table in spec.tables.items():
+        location = where("tables", table_name)
+        _check_name(table_name, location, "table")
+        if table_name in definition.parameters:
+            raise SchemaError(f"'{table_name}' is both a parameter and a table",
+                              location=location, fix="rename one of them")
+        entry = sections["tables"].get(table_name)
+        rows = entry.get("points") if isinstance(entry, Mapping) else None
+        row_lines = rows.line_of if isinstance(rows, Sequence) else None
+        data = build_table(table_name, table.points, table.unit,
+                           entry.location("points") if isinstance(entry, Mapping) else location,
+                           definition.type_name, row_lines)
+        definition.tables[table_name] = Table(table_name, data.units, data,
+                                              table.doc.strip(), location)
 
     for variable_name, variable in spec.variables.items():
         location = where("variables", variable_name)
@@ -284,7 +314,17 @@ def check_definition(definition: Definition) -> None:
     own = definition.local_names()
     subs = set(definition.components)
     for equation in definition.equations:
-        for name in sorted(_names_in(equation.residual)):
+        _check_table_calls(definition, equation)
+        residual = equation.residual.replace(
+            lambda e: isinstance(e, (interp, interp_periodic)),
+            lambda e: e.func(sympy.Integer(0), *e.args[1:]))
+        for name in sorted(_names_in(residual)):
+            if name in definition.tables:
+                raise SchemaError(
+                    f"equation '{equation.name}' uses the table '{name}' as a value",
+                    location=equation.location,
+                    fix=f"read a table with interp({name}, x) or "
+                        f"interp_periodic({name}, x, period)")
             head = name.split(".")[0].split("[")[0]
             if name in own or name.startswith("fluid.") or head in subs:
                 continue
@@ -323,6 +363,20 @@ def check_definition(definition: Definition) -> None:
                 fix="a composite needs one equation per variable it declares")
         return
     _check_balance(definition)
+
+
+def _check_table_calls(definition: Definition, equation) -> None:
+    for call in table_calls(equation.residual):
+        name = str(call.args[0])
+        if name not in definition.tables:
+            raise SchemaError(
+                f"equation '{equation.name}' calls {call.func.__name__}({name}, ...), but "
+                f"{definition.name} has no table '{name}'."
+                + did_you_mean(name, definition.tables),
+                location=equation.location,
+                fix="declare it under 'tables:' (unit: [x unit, y unit], points: "
+                    "[[x0, y0], ...]), or fix the spelling"
+                    + (f"; tables: {', '.join(definition.tables)}" if definition.tables else ""))
 
 
 def _check_balance(definition: Definition) -> None:

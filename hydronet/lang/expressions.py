@@ -18,6 +18,7 @@ import math
 import sympy
 
 from ..errors import ExpressionError, Location, did_you_mean
+from .tables import TABLE_FUNCTIONS
 
 MAX_TEXT = 20_000
 MAX_NODES = 5_000
@@ -64,7 +65,8 @@ FLOAT_FUNCTIONS = {
     "min": min, "max": max, "clip": lambda x, lower, upper: min(max(x, lower), upper),
 }
 ALLOWED = ("use numbers, names (V, port.p, piston[3].p), + - * / **, comparisons, "
-           "and/or/not, 'a if c else b', fluid.name(...) and the functions "
+           "and/or/not, 'a if c else b', fluid.name(...), the table functions "
+           "interp(table, x) and interp_periodic(table, x, period), and the functions "
            + ", ".join(sorted(FUNCTIONS)))
 
 
@@ -228,9 +230,13 @@ class _Walker:
         if not isinstance(node.func, ast.Name):
             self.fail("only named functions can be called")
         name = node.func.id
+        if name in TABLE_FUNCTIONS:
+            return self.table_call(name, node)
         if name not in FUNCTIONS:
-            self.fail(f"unknown function '{name}'." + did_you_mean(name, FUNCTIONS),
-                      fix="use one of " + ", ".join(sorted(FUNCTIONS)))
+            self.fail(f"unknown function '{name}'."
+                      + did_you_mean(name, list(FUNCTIONS) + list(TABLE_FUNCTIONS)),
+                      fix="use one of " + ", ".join(sorted(list(FUNCTIONS)
+                                                          + list(TABLE_FUNCTIONS))))
         arity, function = FUNCTIONS[name]
         arguments = [self.visit(arg) for arg in node.args]
         if arity is None and len(arguments) < 2:
@@ -249,6 +255,23 @@ class _Walker:
                           "cannot be computed", fix="the result must be a finite real number")
             return self.bounded(_number(float(value)))
         return function(*arguments)
+
+
+    def table_call(self, name: str, node) -> sympy.Expr:
+        """interp(table, x) / interp_periodic(table, x, period): the first argument is
+        the plain name of a table; it stays a symbol until the flattening binds it."""
+        arity, function = TABLE_FUNCTIONS[name]
+        usage = ("interp(table, x)" if arity == 2 else "interp_periodic(table, x, period)")
+        if len(node.args) != arity:
+            self.fail(f"{name}() takes {arity} arguments, got {len(node.args)}",
+                      fix=f"write {usage}, with the name of a table declared under 'tables:'")
+        table = node.args[0]
+        if not isinstance(table, ast.Name) or table.id in CONSTANTS:
+            self.fail(f"the first argument of {name}() must be the name of a table, not "
+                      f"'{ast.unparse(table)}'",
+                      fix=f"write {usage}, with the name of a table declared under 'tables:'")
+        arguments = [self.visit(arg) for arg in node.args[1:]]
+        return function(symbol(self.name_of(table)), *arguments)
 
 
 def _parse(text: str, location: Location | None, what: str) -> ast.AST:

@@ -46,6 +46,14 @@ class ParameterSpec(_Strict):
     structural: bool = False
 
 
+class TableSpec(_Strict):
+    """A 1-D table: unit [x unit, y unit] and points [[x, y], ...] (see lang.tables)."""
+
+    unit: list[Union[str, int]]
+    points: list[Any]
+    doc: str = ""
+
+
 class VariableSpec(_Strict):
     unit: str = ""
     start: Value | None = None
@@ -89,6 +97,7 @@ class FileSpec(_Strict):
     extends: list[str] = []
     ports: dict[str, Union[PortSpec, str]] = {}
     parameters: dict[str, ParameterSpec] = {}
+    tables: dict[str, TableSpec] = {}
     variables: dict[str, VariableSpec] = {}
     equations: list[Union[EquationSpec, str]] = []
     components: dict[str, dict[str, Any]] = {}

@@ -24,6 +24,7 @@ from ..errors import (ExpressionError, HydronetError, Location, NetworkError, Pa
 from ..lang.definitions import Definition, Instance
 from ..lang.expressions import TIME, evaluate, parse_expression, symbol
 from ..lang.library import Library
+from ..lang.tables import build_table, interp, interp_periodic, table_calls
 from ..units import check_si, looks_like_quantity, to_si
 from .flat import FlatEquation, FlatParameter, FlatSystem, FlatVariable, Origin, SimulationSettings
 
@@ -52,6 +53,7 @@ class Flattener:
         self.fluid_path = "fluid"
         self.numeric_cache: dict = {}
         self.instance_locations: dict = {}  # flat instance name -> where it is declared
+        self.tables: dict = {}           # flat table name -> TableData (SI points)
 
     # ----------------------------------------------------------------- entry
     def flatten(self, circuit: Definition) -> FlatSystem:
@@ -136,6 +138,10 @@ class Flattener:
         except ExpressionError as error:  # fix: name the instance, as for a UnitError
             error.instance = error.instance or where or "<circuit>"
             raise
+        if expr.has(interp, interp_periodic):
+            raise SchemaError(f"the value of '{name}' reads a table; tables can be read in "
+                              "equations only", location=location, instance=where or "<circuit>",
+                              fix="declare a variable with an equation 'v == interp(table, x)'")
         unknown = sorted(str(s) for s in expr.free_symbols if str(s) not in scope)
         if unknown:
             raise SchemaError(f"the value of '{name}' uses '{unknown[0]}', which is not a "
@@ -168,13 +174,18 @@ class Flattener:
                          modification_locations: dict, parent_scope: dict, where: str) -> dict:
         """Create the flat parameters of one instance; returns its parameter scope."""
         own_scope = {symbol(name): symbol(join(path, name)) for name in definition.parameters}
+        tables = getattr(definition, "tables", {})
         for key in modifications:
-            if key not in definition.parameters:
+            if key not in definition.parameters and key not in tables:
                 raise SchemaError(
                     f"'{key}' is not a parameter of {definition.type_name}."
-                    + did_you_mean(key, definition.parameters),
+                    + did_you_mean(key, list(definition.parameters) + list(tables)),
                     location=modification_locations.get(key), instance=where,
-                    fix="parameters: " + (", ".join(definition.parameters) or "(none)"))
+                    fix="parameters: " + (", ".join(definition.parameters) or "(none)")
+                    + (f"; tables: {', '.join(tables)}" if tables else ""))
+        for name, table in tables.items():
+            self._bind_table(definition, path, name, table, modifications,
+                             modification_locations, where)
         parent_names = {str(k): v for k, v in parent_scope.items()}
         own_names = {str(k): v for k, v in own_scope.items()}
         for name, parameter in definition.parameters.items():
@@ -204,6 +215,66 @@ class Flattener:
                 flat_name, parameter.unit, value, binding, parameter.min, parameter.max,
                 parameter.doc, location, parameter.structural)
         return own_scope
+
+    def _bind_table(self, definition, path, name, table, modifications, modification_locations,
+                    where) -> None:
+        """The points of one table of an instance: its default, new points from the
+        modifications ([[x, y], ...] in the declared units), or the name of a table
+        of the enclosing component (passed down)."""
+        flat_name = join(path, name)
+        if flat_name in self.overrides:
+            raise ParameterError(f"--set {flat_name}: '{name}' is a table, which cannot be "
+                                 "set from the command line", location=Location("--set"),
+                                 instance=where,
+                                 fix=f"give new points in the circuit file: '{name}: "
+                                     "[[x0, y0], [x1, y1], ...]'")
+        if name not in modifications:
+            data = table.data
+        else:
+            raw = modifications[name]
+            location = modification_locations.get(name)
+            what = f"'{where or '<circuit>'}' ({definition.type_name})"
+            if isinstance(raw, str):
+                parent = path.rsplit(".", 1)[0] if "." in path else ""
+                data = self.tables.get(join(parent, raw))
+                if data is None:
+                    known = [t.rsplit(".", 1)[-1] for t in self.tables
+                             if (t.rsplit(".", 1)[0] if "." in t else "") == parent]
+                    raise SchemaError(f"table '{name}' of {what} is given as '{raw}', which is "
+                                      "not a table of the enclosing component."
+                                      + did_you_mean(raw, known), location=location,
+                                      instance=where or "<circuit>",
+                                      fix="give the points, [[x0, y0], [x1, y1], ...], or the "
+                                          "name of a table declared where this part is used")
+                if data.units != table.units:
+                    raise SchemaError(f"table '{name}' of {what} has units {list(table.units)}, "
+                                      f"but '{raw}' has {list(data.units)}", location=location,
+                                      instance=where or "<circuit>",
+                                      fix="pass a table with the same column units")
+            else:
+                data = build_table(name, raw, table.units, location, what)
+        self.tables[flat_name] = type(table.data)(flat_name, data.xs, data.ys, data.units,
+                                                  data.location)
+
+    def _bind_table_calls(self, residual, path: str, location, instance: str):
+        """interp(name, x) with the table's points in place of its name; the periodic
+        form as interp(table, x_0 + mod(x - x_0, period))."""
+        mapping = {}
+        for call in table_calls(residual):
+            flat_name = join(path, str(call.args[0]))
+            table = self.tables.get(flat_name)
+            if table is None:  # the definition check names unknown tables first
+                raise SchemaError(f"there is no table '{flat_name}'", location=location,
+                                  instance=instance)
+            if isinstance(call, interp_periodic):
+                x, period = call.args[1:]
+                start = sympy.Float(table.xs[0])
+                wrapped = (sympy.Mod(x, period) if table.xs[0] == 0.0
+                           else start + sympy.Mod(x - start, period))
+                mapping[call] = interp(table, wrapped)
+            else:
+                mapping[call] = interp(table, call.args[1])
+        return residual.xreplace(mapping) if mapping else residual
 
     @staticmethod
     def _check_range(name, value, parameter, location, where):
@@ -321,6 +392,8 @@ class Flattener:
                 if head in subs:
                     mapping[item] = symbol(join(path, str(item)))
             residual = equation.residual.xreplace(mapping)
+            residual = self._bind_table_calls(residual, path, equation.location,
+                                              path or "<circuit>")
             try:
                 residual = self._expand_fluid_calls(residual, equation.location)
             except SchemaError as error:
