@@ -3,6 +3,7 @@
     hydronet run FILE [--set inst.param=VALUE ...] [-o out.csv]
     hydronet check FILE
     hydronet codegen FILE [--stage flat|reduced|source]
+    hydronet sweep FILE --vary inst.param=V1,V2,... [--output NAME] [--stat final|mean|ptp]
     hydronet components
 
 A mistake in a file or an argument exits with status 2 and one paragraph
@@ -16,6 +17,8 @@ import re
 import sys
 import warnings
 from pathlib import Path
+
+import numpy as np
 
 from .errors import HydronetError, HydronetWarning
 from .version import __version__
@@ -95,6 +98,59 @@ def command_codegen(args) -> int:
     return 0
 
 
+STATISTICS = {"final": lambda v: v[-1], "mean": np.mean, "min": np.min, "max": np.max,
+              "ptp": np.ptp}
+
+
+def _vary(items) -> dict:
+    axes = {}
+    for item in items or []:
+        if "=" not in item:
+            raise HydronetError(f"--vary '{item}' is not NAME=V1,V2,...",
+                                fix="write e.g. --vary orifice.G=1e-11,2e-11")
+        name, values = item.split("=", 1)
+        axes[name.strip()] = [_number_or_text(v.strip()) for v in values.split(",") if v.strip()]
+    if not axes:
+        raise HydronetError("sweep needs at least one --vary NAME=V1,V2,...",
+                            fix="e.g. hydronet sweep FILE --vary orifice.G=1e-11,2e-11 "
+                                "--output chamber.p")
+    return axes
+
+
+def _number_or_text(text):
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def command_sweep(args) -> int:
+    from .sweep import grid, sweep
+    cases = grid(_vary(args.vary))
+    outputs = args.output or []
+    runs = sweep(args.file, cases, outputs=outputs, overrides=_overrides(args.set),
+                 library_paths=args.lib or (), backend=args.backend, workers=args.workers,
+                 t_end=args.t_end)
+    statistic = STATISTICS[args.stat]
+    names = list(cases[0])
+    header = names + [f"{args.stat}({name})" for name in outputs] + ["status"]
+    rows = []
+    for run in runs:
+        figures = [f"{statistic(run.values[n]):.6g}" for n in outputs] if run.success else \
+            ["" for _ in outputs]
+        status = "ok" if run.success else str(run.error).splitlines()[0]
+        rows.append([str(run.parameters[n]) for n in names] + figures + [status])
+    widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(header)]
+    for row in [header] + rows:
+        print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
+    if args.csv:
+        import csv
+        with open(args.csv, "w", newline="") as handle:
+            csv.writer(handle).writerows([header] + rows)
+        print(f"wrote {len(rows)} rows to {args.csv}")
+    return 0 if all(run.success for run in runs) else 3
+
+
 def command_components(args) -> int:
     from .lang.library import Library
     library = Library(args.lib or ())
@@ -155,6 +211,19 @@ def parser() -> argparse.ArgumentParser:
     codegen = with_file("codegen", "print the flat or reduced equations or the generated code")
     codegen.add_argument("--stage", choices=["flat", "reduced", "source"], default="source")
     codegen.set_defaults(handler=command_codegen)
+
+    sweep = with_file("sweep", "run a parameter study on all cores (no recompilation)")
+    sweep.add_argument("--vary", action="append", metavar="NAME=V1,V2,...", required=True,
+                       help="a run-time parameter and its values (repeat for a grid)")
+    sweep.add_argument("--output", action="append", metavar="NAME",
+                       help="a variable to report for each run (repeatable)")
+    sweep.add_argument("--stat", choices=sorted(STATISTICS), default="final",
+                       help="what to report of each output (default: its final value)")
+    sweep.add_argument("--t-end", help="end time (e.g. 0.2 or '200 ms')")
+    sweep.add_argument("--workers", type=int, help="processes (default: one per core)")
+    sweep.add_argument("--backend", default=None)
+    sweep.add_argument("--csv", help="write the table as CSV")
+    sweep.set_defaults(handler=command_sweep)
 
     components = commands.add_parser("components", help="list the part library")
     components.add_argument("--lib", action="append", metavar="DIR")
