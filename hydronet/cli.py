@@ -4,6 +4,7 @@
     hydronet check FILE
     hydronet codegen FILE [--stage flat|reduced|source]
     hydronet sweep FILE --vary inst.param=V1,V2,... [--output NAME] [--stat final|mean|ptp]
+    hydronet report REPORT.yaml [--quick] [--case NAME]
     hydronet components
 
 A mistake in a file or an argument exits with status 2 and one paragraph
@@ -151,6 +152,16 @@ def command_sweep(args) -> int:
     return 0 if all(run.success for run in runs) else 3
 
 
+def command_report(args) -> int:
+    from .report import run_report
+    report = run_report(args.file, quick=args.quick, cases=args.case, workers=args.workers,
+                        backend=args.backend)
+    print(report.table())
+    if args.quick:
+        return 0 if all(row.measured is not None for row in report.rows) else 1
+    return 0 if report.passed else 1
+
+
 def command_components(args) -> int:
     from .lang.library import Library
     library = Library(args.lib or ())
@@ -224,6 +235,16 @@ def parser() -> argparse.ArgumentParser:
     sweep.add_argument("--backend", default=None)
     sweep.add_argument("--csv", help="write the table as CSV")
     sweep.set_defaults(handler=command_sweep)
+
+    report = commands.add_parser("report", help="run the cases of a report file and judge "
+                                 "each figure against its expected value")
+    report.add_argument("file", help="report file (YAML)")
+    report.add_argument("--quick", action="store_true",
+                        help="the short CI variant of every case: measured, not judged")
+    report.add_argument("--case", action="append", help="run only this case (repeatable)")
+    report.add_argument("--workers", type=int, help="processes (default: 2)")
+    report.add_argument("--backend", default=None)
+    report.set_defaults(handler=command_report)
 
     components = commands.add_parser("components", help="list the part library")
     components.add_argument("--lib", action="append", metavar="DIR")
