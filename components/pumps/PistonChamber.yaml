@@ -25,11 +25,14 @@ doc: >
   engagement), and its torque on the swash plate is T_p = -F_ax g
   (= F_R b with b = g cos(alpha)). The sign rule makes the torque acting on
   this part at the flange flange.tau = -T_p = F_ax g. The piston inertia
-  term needs d2z/dt2, which contains d2alpha/dt2 (A10): it is written as the
-  time derivative of dz/dt, so with a moving plate the reduction keeps it as
-  a linear algebraic block in the plate acceleration (the acausal form of
-  J_eff = J + M_p sum g^2). For a locked plate alpha is constant and all
-  swash-rate terms vanish.
+  term uses d2z/dt2 without its g d2alpha/dt2 part,
+  z_ddot^(0) = -R omega^2 sin(theta) tan(alpha) + 2 R omega cos(theta)
+  dalpha/dt / cos(alpha)^2 + h dalpha/dt^2 with h = d2z/dalpha2 (section 5):
+  by A10 the missing part -M_p g^2 d2alpha/dt2 belongs on the left-hand side
+  of the plate equation, J_eff = J + M_p sum g^2 (about 1.05e-3 kg m^2), which
+  the swash-plate inertia must carry (hydronet cannot yet take the second
+  derivative of a flange angle inside this part). For a locked plate alpha
+  is constant and all swash-rate terms vanish, so the part is exact there.
 ports:
   port: {domain: hydraulic, doc: 'the chamber (kidney passage of the cylinder block)'}
   flange: {domain: rotational, doc: 'the swash plate, at the swash angle alpha; flange.tau is the reaction of the piston torque'}
@@ -57,7 +60,7 @@ variables:
   lever: {unit: m, nominal: 0.01, doc: 'g = dz/dalpha, the virtual-work lever of the axial piston force (section 5)'}
   z: {unit: m, nominal: 0.01, doc: 'piston displacement into the bore (section 5)'}
   z_rate: {unit: m/s, nominal: 1, doc: 'dz/dt, piston velocity into the bore'}
-  z_acceleration: {unit: m/s^2, nominal: 100, doc: 'd2z/dt2, piston acceleration'}
+  z_acceleration: {unit: m/s^2, nominal: 100, doc: 'z_ddot^(0), piston acceleration without the g d2alpha/dt2 part (exact for a locked plate)'}
   volume: {unit: m^3, nominal: 1e-5, doc: 'chamber volume V_c'}
   engagement: {unit: m, nominal: 0.01, doc: 's = z - z_BDC(alpha), extra piston engagement over L_p'}
   friction_coefficient: {unit: N*s/m, nominal: 5, doc: 'f, viscous piston friction coefficient (seed Eq. 15)'}
@@ -74,7 +77,13 @@ equations:
     eq: "z == (pitch_radius * sin(cylinder_angle) - eccentricity) * tan(swash_angle) + ball_plane_offset / cos(swash_angle)"
   - name: piston_velocity
     eq: "z_rate == pitch_radius * shaft_speed * cos(cylinder_angle) * tan(swash_angle) + (1 - quasi_static_kinematics) * lever * swash_rate"
-  - {name: piston_acceleration, eq: "z_acceleration == der(z_rate)"}
+  - name: piston_acceleration
+    doc: "d2z/dt2 without its g d2alpha/dt2 part (section 5, z_ddot^(0)); see the part doc"
+    eq: >-
+      z_acceleration == -pitch_radius * shaft_speed**2 * sin(cylinder_angle) * tan(swash_angle)
+      + (1 - quasi_static_kinematics) * (2 * pitch_radius * shaft_speed * cos(cylinder_angle) / cos(swash_angle)**2 * swash_rate
+      + (2 * (pitch_radius * sin(cylinder_angle) - eccentricity) * sin(swash_angle) + ball_plane_offset * (1 + sin(swash_angle)**2))
+      / cos(swash_angle)**3 * swash_rate**2)
   - name: chamber_volume
     eq: >-
       volume == clearance_volume + pi * piston_diameter**2 / 4 * ((pitch_radius - eccentricity) * tan(max_swash_angle)

@@ -6,16 +6,48 @@ Floats print with repr(), so the source is exact and reproducible.
 """
 from __future__ import annotations
 
+import re
+
 import sympy
 from sympy.printing.pycode import PythonCodePrinter
+
+from ..lang.tables import TableData
 
 
 class ScalarPrinter(PythonCodePrinter):
     """PythonCodePrinter with hydronet's names and a few numba-safe forms."""
 
-    def __init__(self, names: dict):
+    def __init__(self, names: dict, tables: dict | None = None):
         super().__init__({"fully_qualified_modules": True, "standard": "python3"})
         self.names = names
+        # TableData -> identifier of its module-level arrays (identifier_X, _Y, _SLOPE),
+        # filled on first use; the generator writes the arrays into the module header
+        self.tables = tables if tables is not None else {}
+
+    def table_name(self, table) -> str:
+        if not isinstance(table, TableData):
+            raise TypeError(f"interp() of {table}, which is not a bound table")
+        if table not in self.tables:
+            base = "TABLE_" + re.sub(r"\W", "_", table.name)
+            taken = set(self.tables.values())
+            name, k = base, 2
+            while name in taken:
+                name, k = f"{base}_{k}", k + 1
+            self.tables[table] = name
+        return self.tables[table]
+
+    def _print_interp(self, expr):
+        """Linear, clamped at the ends: np.interp (numba compiles it)."""
+        table, x = expr.args
+        name = self.table_name(table)
+        return f"np.interp({self._print(x)}, {name}_X, {name}_Y)"
+
+    def _print_interp_slope(self, expr):
+        """Slope of the segment holding x, 0 outside: _SLOPE[k] is the slope for
+        x in [X[k-1], X[k]), padded with 0 at both ends, so x is printed once."""
+        table, x = expr.args
+        name = self.table_name(table)
+        return f"{name}_SLOPE[np.searchsorted({name}_X, {self._print(x)}, side='right')]"
 
     def _print_Symbol(self, expr):
         try:

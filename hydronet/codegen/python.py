@@ -74,7 +74,8 @@ class Generator:
         self.describe_file = describe_file or (lambda f: Path(f).name if f else "?")
         self.names = _Names(Namer())
         self.names[TIME] = "t"
-        self.printer = ScalarPrinter(self.names)
+        self.tables: dict = {}  # TableData -> identifier, filled by the printer
+        self.printer = ScalarPrinter(self.names, self.tables)
         self.states = reduced.states
         self.state_index = {s.symbol: k for k, s in enumerate(self.states)}
         self.parameter_index = {p.symbol: k for k, p in enumerate(reduced.parameters)}
@@ -458,6 +459,22 @@ class Generator:
         lines.append("    return x")
         return lines
 
+    def table_lines(self) -> list[str]:
+        """Module-level arrays of every table the functions read (sorted by name):
+        breakpoints _X, values _Y, and the per-segment slopes _SLOPE (0 outside)."""
+        lines = []
+        for table, name in sorted(self.tables.items(), key=lambda item: item[1]):
+            where = ""
+            if table.location is not None and table.location.file:
+                where = f" [{self.describe_file(table.location.file)}" + (
+                    f":{table.location.line}]" if table.location.line else "]")
+            units = " -> ".join(u or "1" for u in table.units)
+            lines += [f"# table {table.name} ({len(table.xs)} points, {units}){where}",
+                      f"{name}_X = np.array({_floats(table.xs)})",
+                      f"{name}_Y = np.array({_floats(table.ys)})",
+                      f"{name}_SLOPE = np.array({_floats(table.slopes())})"]
+        return lines
+
     def work_function(self):
         lines = ["def initial_work(p):",
                  '    """First Newton guesses of the nonlinear loops (their start values)."""',
@@ -474,6 +491,10 @@ class Generator:
             lines.append(f"    w[{slot}] = {self._print_with_vector(expression, 'p')}  # {tear}")
         lines.append("    return w")
         return lines
+
+
+def _floats(values) -> str:
+    return "[" + ", ".join(repr(float(v)) for v in values) + "]"
 
 
 def _mentions(line: str, name: str) -> bool:
@@ -507,6 +528,9 @@ def generate(reduced: ReducedSystem, describe_file=None) -> GeneratedModel:
     ]
     sections = [generator.parameters_function(), generator.initial_function(),
                 generator.work_function(), derivatives, jacobian, outputs]
+    tables = generator.table_lines()
+    if tables:
+        header += tables
     lines = header
     for section in sections:
         lines += ["", ""] + section

@@ -16,6 +16,7 @@ arrays of the generated source.
 """
 from __future__ import annotations
 
+import hashlib
 import math
 
 import sympy
@@ -50,8 +51,14 @@ class TableData(AtomicExpr):
     def _hashable_content(self):
         return (self.name, self.xs, self.ys)
 
+    def digest(self) -> str:
+        """A short hash of the points: part of the printed form, so the text of a
+        flat system (the model-cache key) changes when only the points change."""
+        text = repr((self.xs, self.ys)).encode()
+        return hashlib.sha256(text).hexdigest()[:12]
+
     def _sympystr(self, printer):
-        return self.name
+        return f"{self.name}[{len(self.xs)} points {self.digest()}]"
 
     def slopes(self) -> tuple:
         """Per-segment slopes padded with 0 at both ends: entry k is the slope for

@@ -24,7 +24,7 @@ from ..errors import (ExpressionError, HydronetError, Location, NetworkError, Pa
 from ..lang.definitions import Definition, Instance
 from ..lang.expressions import TIME, evaluate, parse_expression, symbol
 from ..lang.library import Library
-from ..lang.tables import build_table, interp, interp_periodic, table_calls
+from ..lang.tables import TableData, build_table, interp, interp_periodic, table_calls
 from ..units import check_si, looks_like_quantity, to_si
 from .flat import FlatEquation, FlatParameter, FlatSystem, FlatVariable, Origin, SimulationSettings
 
@@ -259,8 +259,7 @@ class Flattener:
     def _bind_table_calls(self, residual, path: str, location, instance: str):
         """interp(name, x) with the table's points in place of its name; the periodic
         form as interp(table, x_0 + mod(x - x_0, period))."""
-        mapping = {}
-        for call in table_calls(residual):
+        def bind(call):
             flat_name = join(path, str(call.args[0]))
             table = self.tables.get(flat_name)
             if table is None:  # the definition check names unknown tables first
@@ -268,13 +267,23 @@ class Flattener:
                                   instance=instance)
             if isinstance(call, interp_periodic):
                 x, period = call.args[1:]
+                if period.is_number and not period.is_positive:
+                    raise SchemaError(f"interp_periodic({call.args[0]}, ...) has the period "
+                                      f"{period}, which is not positive", location=location,
+                                      instance=instance,
+                                      fix="give a positive period, e.g. 2*pi for a revolution")
                 start = sympy.Float(table.xs[0])
                 wrapped = (sympy.Mod(x, period) if table.xs[0] == 0.0
                            else start + sympy.Mod(x - start, period))
-                mapping[call] = interp(table, wrapped)
-            else:
-                mapping[call] = interp(table, call.args[1])
-        return residual.xreplace(mapping) if mapping else residual
+                return interp(table, wrapped)
+            return interp(table, call.args[1])
+
+        if not table_calls(residual):
+            return residual
+        return residual.replace(
+            lambda e: isinstance(e, (interp, interp_periodic)) and not isinstance(e.args[0],
+                                                                                  TableData),
+            bind)
 
     @staticmethod
     def _check_range(name, value, parameter, location, where):

@@ -30,9 +30,11 @@ def get_backend(name: str):
 
 
 def default_backend() -> str:
-    """HYDRONET_BACKEND if set, else the compiled backend where it is installed,
-    else scipy (the reference, always there)."""
-    chosen = os.environ.get("HYDRONET_BACKEND")
-    if chosen:
-        return chosen
-    return "compiled" if "compiled" in backend_names() else "scipy"
+    """HYDRONET_BACKEND if set, else scipy (the reference, always there).
+
+    The compiled backend is not the default yet: it solves pump-fe-9 at 0.45 x
+    CasADi's time, but numba took more than 4 minutes to compile the
+    455-variable locked-swash pump, against 25 s of reduction and codegen.
+    Ask for it with backend="compiled", --backend compiled or
+    HYDRONET_BACKEND=compiled."""
+    return os.environ.get("HYDRONET_BACKEND") or "scipy"

@@ -92,7 +92,8 @@ def test_every_assignment_has_an_origin_comment_pointing_at_its_equation(path):
 def test_generated_functions_are_plain_scalar_code(orifice):
     """Only math.*, a few numpy array helpers and scalar builtins are called:
     what numba's nopython mode compiles."""
-    allowed_numpy = {"np.empty", "np.zeros", "np.linalg.solve", "np.max", "np.abs"}
+    allowed_numpy = {"np.empty", "np.zeros", "np.linalg.solve", "np.max", "np.abs",
+                     "np.interp", "np.searchsorted", "np.array"}  # all numba-supported
     for path in EXAMPLES + WITH_LOOPS:
         tree = ast.parse(compiled(path).source)
         for node in ast.walk(tree):
