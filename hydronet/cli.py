@@ -178,6 +178,9 @@ def command_components(args) -> int:
         for parameter in definition.parameters.values():
             default = f" = {parameter.default}" if parameter.default is not None else ""
             print(f"    {parameter.name} [{parameter.unit or '1'}]{default}  {parameter.doc}")
+        for table in definition.tables.values():
+            units = ", ".join(u or "1" for u in table.units)
+            print(f"    table {table.name} [{units}]  {' '.join(table.doc.split())}")
         for function in definition.functions.values():
             print(f"    {function.name}({', '.join(function.args)}) [{function.unit or '1'}]  "
                   f"{function.doc}")
