@@ -12,11 +12,18 @@ doc: >
   share the timing angle phi = shaft_speed time + timing_phase. The
   continuity equation of section 3, dp_c/dt = (dp/drho)/V_c (m_CA - m_CM -
   m_L + rho_c A dz/dt), is the chamber's balance of these three flows.
+  The delivery passage is a pumps/DeliveryPortPlateOrifice: its force on the
+  delivery fluid column of section 4, Omega_ci (p_ci - p_1M) +
+  rho_ci Omega_ci c_ci |c_ci| along the flow axis, acts at the translational
+  flange `column` (join it with the column flange of
+  hydraulic/DeliveryVolumeWithInertia; a pump without delivery-side inertia
+  grounds it on a mechanical/translational/Fixed).
 ports:
   suction: {domain: hydraulic, doc: 'suction cavity V_1A'}
   delivery: {domain: hydraulic, doc: 'delivery cavity V_1M'}
   case: {domain: hydraulic, doc: 'pump case (leakage drain)'}
   swash: {domain: rotational, doc: 'swash plate (angle alpha); receives the piston torque'}
+  column: {domain: translational, doc: 'delivery fluid column (section 4); receives the jet and port-pressure force of the delivery port along the flow axis'}
 parameters:
   shaft_speed: {unit: rad/s, default: 1500 rpm, min: 0, doc: 'shaft speed omega'}
   timing_phase: {unit: rad, default: 0, doc: 'timing angle phi of this cylinder at time 0 (2 pi i / N)'}
@@ -78,7 +85,7 @@ components:
     quasi_static_kinematics: quasi_static_kinematics
     p0: p0
   delivery_port:
-    type: pumps/PortPlateOrifice
+    type: pumps/DeliveryPortPlateOrifice
     shaft_speed: shaft_speed
     timing_phase: timing_phase
     pitch_radius: pitch_radius
@@ -97,3 +104,4 @@ nodes:
   outlet: [delivery_port.b, delivery]
   drain: [leakage.b, case]
   plate: [chamber.flange, swash]
+  jet: [delivery_port.column, column]
