@@ -61,7 +61,6 @@ PTP_TOLERANCE = 1e-3    # 0.1 %
 def _probe_setup() -> None:
     """Run in a fresh process: time hydronet's pipeline stages, print JSON."""
     import hydronet
-    from hydronet.solve import compiled_backend
 
     started = time.perf_counter()
     model = hydronet.load(CIRCUIT)

@@ -18,7 +18,7 @@ from .blocks import closed_form, solve_block
 from .derivatives import expand_derivatives
 from .reduced import (Assignment, ImplicitBlock, ReducedSystem, State, Statistics,
                       der_symbol)
-from .structure import blocks, match
+from .structure import blocks, high_index_hint, match
 
 __all__ = ["reduce_system", "ReducedSystem", "Assignment", "ImplicitBlock", "State"]
 
@@ -162,7 +162,7 @@ def _check_constraints(kept, unknowns, context) -> None:
         if not any(s in unknown_set for s in residual.free_symbols):
             involved = sorted(str(s) for s in residual.free_symbols if str(s) in
                               context["differentiated"] or str(s) in context["states"])
-            hint = _hint(context)
+            hint = high_index_hint(context)
             raise StructureError(
                 f"equation '{origin.item}' constrains only states and parameters "
                 f"({', '.join(involved) or 'none'}): a high-index system",
@@ -215,8 +215,3 @@ def _check_joined_states(flat: FlatSystem, groups: dict, differentiated: set) ->
             f"{origin.location}, no resistance between them); their states "
             f"{', '.join(joined)} are equal, so hydronet keeps one state for them. Put an "
             "orifice between them if they should differ."), stacklevel=2)
-
-
-def _hint(context):
-    from .structure import _high_index_hint
-    return _high_index_hint(None, None, context)

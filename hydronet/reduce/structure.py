@@ -52,7 +52,7 @@ def _report(equations, unknowns, assigned, incidence, graph, matching, context):
         suspects = _alternating_reach(graph, matching, [("eq", k) for k in free_equations])
         suspect_equations = sorted(k for kind, k in suspects if kind == "eq")
         lines = [_describe(equations[k][1]) for k in suspect_equations[:12]]
-        high_index = _high_index_hint(equations, suspect_equations, context)
+        high_index = high_index_hint(context)
         what = (f"the system is over-determined: {summary}; these equations compete for the "
                 "same unknowns:\n    " + "\n    ".join(lines))
         if free_unknowns:
@@ -90,7 +90,7 @@ def _alternating_reach(graph, matching, starts):
     return seen
 
 
-def _high_index_hint(equations, suspects, context) -> str | None:
+def high_index_hint(context) -> str | None:
     """Name the parts when two capacitances (states) are joined with nothing between."""
     groups = context["state_groups"]
     for state, members in groups.items():

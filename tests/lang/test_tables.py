@@ -2,7 +2,6 @@
 flatten, generated np.interp and segment slopes, Jacobian), the table-driven
 orifice hydraulic/TableOrifice against a hand calculation of the orifice law,
 and the errors for bad tables."""
-import json
 import math
 import os
 import subprocess

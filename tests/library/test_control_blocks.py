@@ -3,7 +3,7 @@ calculations (PUMP_MODEL.md section 10). Each test simulates one example
 circuit from circuits/examples/control_*.yaml; the reference is written out
 here, and every tolerance is stated next to its assertion."""
 from functools import lru_cache
-from math import atan, cos, exp, pi, sin, sqrt, tanh
+from math import atan, exp, pi, sqrt, tanh
 from pathlib import Path
 
 import numpy as np

@@ -8,7 +8,6 @@ generated code's values; the references are written out below from
 """
 import math
 
-import numpy as np
 import pytest
 
 import hydronet

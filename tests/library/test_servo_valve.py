@@ -4,7 +4,7 @@ metering flows against the orifice law of section 2 evaluated here, with the
 exact integral of seed Eq. 4 for the circuits' fluid (fluids/Liquid,
 rho = rho0 exp((p - p0)/B)). Tolerances are stated at each assertion."""
 from functools import lru_cache
-from math import atan2, exp, pi, sqrt
+from math import exp, pi, sqrt
 from pathlib import Path
 
 import numpy as np
