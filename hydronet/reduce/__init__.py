@@ -15,7 +15,7 @@ from ..lang.expressions import evaluate
 from ..network.flat import FlatSystem
 from .aliases import eliminate_aliases
 from .blocks import closed_form, solve_block
-from .derivatives import expand_derivatives
+from .derivatives import expand_derivatives, resolve_second_derivatives
 from .reduced import (Assignment, ImplicitBlock, ReducedSystem, State, Statistics,
                       der_symbol)
 from .structure import blocks, high_index_hint, match
@@ -39,8 +39,10 @@ def _ordered_parameters(flat: FlatSystem) -> list:
 
 
 def reduce_system(flat: FlatSystem) -> ReducedSystem:
-    residuals, differentiated = expand_derivatives(flat)
+    residuals, differentiated, twice = expand_derivatives(flat)
     kept, aliases, state_names, groups = eliminate_aliases(flat, residuals, differentiated)
+    kept = resolve_second_derivatives(kept, aliases, twice, state_names,
+                                      {name: flat.variables[name].origin for name in twice})
     kept, state_names, demoted = _demote_port_states(flat, kept, state_names)
     states = []
     for name in state_names:

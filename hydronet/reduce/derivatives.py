@@ -39,10 +39,17 @@ def differentiate(expr: sympy.Expr, variable: sympy.Symbol) -> sympy.Expr:
     return clean_derivative(sympy.diff(expr, variable))
 
 
-def expand_derivatives(flat: FlatSystem) -> tuple[list, list]:
-    """Residuals with der() replaced, and the names of the differentiated variables."""
+def second_der_symbol(name: str) -> sympy.Symbol:
+    """The placeholder for der(der(name)), resolved after alias elimination."""
+    return sympy.Symbol(f"der(der({name}))", real=True)
+
+
+def expand_derivatives(flat: FlatSystem) -> tuple[list, list, list]:
+    """Residuals with der() replaced, the names of the differentiated variables,
+    and the names of the variables differentiated twice (der(der(x)))."""
     variables = set(flat.variables)
     differentiated: dict[str, None] = {}
+    twice: dict[str, None] = {}
     residuals = []
     for equation in flat.equations:
         def replace(der_call, origin=equation.origin):
@@ -50,12 +57,20 @@ def expand_derivatives(flat: FlatSystem) -> tuple[list, list]:
             if argument.is_Symbol and str(argument) in variables:
                 differentiated.setdefault(str(argument))
                 return der_symbol(str(argument))
+            name = str(argument)
+            if argument.is_Symbol and name.startswith("der(") and name[4:-1] in variables \
+                    and not name.startswith("der(der("):
+                # der(der(x)): the inner der() was replaced first. Resolved by
+                # resolve_second_derivatives through x's kinematic equation.
+                twice.setdefault(name[4:-1])
+                return second_der_symbol(name[4:-1])
             # sympy replaces inner der() first, so a nested one shows up as a der(...)
             # symbol (fix: it was then taken as a constant, and der(der(x) * x)
             # silently became der(x)**2).
             if argument.has(Der) or any(str(s).startswith("der(")
                                         for s in argument.free_symbols):
-                raise StructureError("der() inside der() is not supported",
+                raise StructureError("der() of an expression that contains der() is not "
+                                     "supported (der(der(x)) of a variable is)",
                                      location=origin.location, instance=origin.instance,
                                      fix="introduce a variable for the inner derivative")
             total = differentiate(argument, TIME)
@@ -69,4 +84,42 @@ def expand_derivatives(flat: FlatSystem) -> tuple[list, list]:
         if residual.has(Der):
             residual = residual.replace(lambda e: isinstance(e, Der), replace)
         residuals.append(residual)
-    return residuals, list(differentiated)
+    return residuals, list(differentiated), list(twice)
+
+
+def resolve_second_derivatives(kept: list, aliases: dict, twice: list, states: list,
+                               origins: dict) -> list:
+    """Replace each der(der(x)) by der(v), where x's kinematic equation der(x) = v
+    names another state v (as Inertia's der(phi) == w, Mass's der(s) == v).
+
+    This is what lets a part attached to a body read the body's acceleration
+    through its flange (a piston's M_p z'' contains the swash plate's angular
+    acceleration): the body's own equation of motion then forms a linear
+    algebraic loop in der(v), which the reduction solves exactly.
+    """
+    if not twice:
+        return kept
+    state_set = set(states)
+    replacements = {}
+    for name in twice:
+        sign, representative = aliases.get(name, (1, name))
+        target = der_symbol(representative)
+        rate = None
+        for residual, _ in kept:
+            terms = residual.as_coefficients_dict()
+            if len(terms) != 2 or abs(terms.get(target, 0)) != 1:
+                continue
+            (other, coefficient), = [(k, c) for k, c in terms.items() if k != target]
+            if other.is_Symbol and str(other) in state_set and abs(coefficient) == 1:
+                rate = (-coefficient / terms[target]) * der_symbol(str(other))
+                break
+        if representative not in state_set or rate is None:
+            origin = origins[name]
+            raise StructureError(
+                f"der(der({name})) needs {representative} to be a state with a kinematic "
+                f"equation der({representative}) == v, where v is a state itself",
+                location=origin.location, instance=origin.instance,
+                fix="connect the flange to a body that declares its velocity as a state "
+                    "(mechanical/rotational/Inertia, mechanical/translational/Mass)")
+        replacements[second_der_symbol(name)] = sign * rate
+    return [(residual.xreplace(replacements), origin) for residual, origin in kept]

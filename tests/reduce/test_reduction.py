@@ -194,7 +194,7 @@ def test_der_of_an_expression_uses_the_chain_rule():
     flat = hand_system({"x": None, "y": None}, [
         (Der(x * y) - 1, "product", 3),
         (Der(sympy.sin(TIME) * x + y**2) - 2, "with_time", 4)])
-    residuals, differentiated = expand_derivatives(flat)
+    residuals, differentiated, _ = expand_derivatives(flat)
     dx, dy = der_symbol("x"), der_symbol("y")
     assert sorted(differentiated) == ["x", "y"]
     assert sympy.expand(residuals[0] - (y * dx + x * dy - 1)) == 0
@@ -215,10 +215,12 @@ def test_conservative_volume_matches_the_closed_form_exponential():
     assert np.max(np.abs(result["chamber.p"] - exact)) < 1e-6 * 99e5
 
 
-def test_der_inside_der_is_refused():
+def test_der_of_an_expression_containing_der_is_refused():
+    # der(der(x)) of a variable is supported (tests/reduce/test_second_derivative.py);
+    # der(der(x) * x) is not, and must not silently become der(x)**2.
     x = symbol("x")
     flat = hand_system({"x": None}, [(Der(Der(x) * x), "nested", 5)])
-    with pytest.raises(StructureError, match="der\\(\\) inside der\\(\\)"):
+    with pytest.raises(StructureError, match="der\\(\\) of an expression that contains der"):
         reduce_system(flat)
 
 

@@ -1,0 +1,64 @@
+"""der(der(x)) of a flange: a part reads the acceleration of the body it is
+attached to. A rigid load J2 fixed to a rotor J on a torsion spring c must
+ring at sqrt(c / (J + J2)). The torque acting on the load is J2 der(der(phi))
+(sign rule: flange.tau acts on the part); the reduction turns it into a linear algebraic loop with the rotor's equation of
+motion and solves it exactly."""
+import math
+
+import numpy as np
+import pytest
+
+import hydronet
+from hydronet.errors import StructureError
+
+LOAD = """schema_version: 1
+component: RigidLoad
+doc: An inertia that has no state of its own and reads the acceleration of its flange.
+ports:
+  flange: {domain: rotational, doc: the flange it is fixed to}
+parameters:
+  J2: {unit: kg*m^2, doc: its inertia}
+equations:
+  - {name: inertial_torque, eq: "flange.tau == J2 * der(der(flange.phi))"}
+"""
+
+CIRCUIT = """schema_version: 1
+circuit: rotor_with_rigid_load
+components:
+  housing: {type: mechanical/rotational/Fixed}
+  spring:  {type: mechanical/rotational/Spring, c: 1000 N*m/rad}
+  rotor:   {type: mechanical/rotational/Inertia, J: 0.01 kg*m^2, phi0: 0.01 rad, w0: 0 rad/s}
+  load:    {type: RigidLoad, J2: 0.03 kg*m^2}
+nodes:
+  mount: [housing.flange, spring.flange_a]
+  shaft: [spring.flange_b, rotor.flange_a]
+  end:   [rotor.flange_b, load.flange]
+simulation: {t_end: 0.2 s, rtol: 1e-10, atol: 1e-12}
+"""
+
+
+def test_a_rigid_load_adds_its_inertia(tmp_path):
+    (tmp_path / "RigidLoad.yaml").write_text(LOAD)
+    (tmp_path / "circuit.yaml").write_text(CIRCUIT)
+    compiled = hydronet.load(tmp_path / "circuit.yaml").compile()
+    assert len(compiled.state_names) == 2  # the rotor's phi and w only
+    result = compiled.simulate()
+    omega = math.sqrt(1000 / (0.01 + 0.03))   # 158.11 rad/s, not sqrt(c/J) = 316.2
+    exact = 0.01 * np.cos(omega * result.t)
+    assert np.max(np.abs(result["rotor.phi"] - exact)) < 1e-6 * 0.01  # 5 periods at rtol 1e-10
+    # the torque on the load is J2 times the rotor's angular acceleration
+    np.testing.assert_allclose(result["load.flange.tau"], 0.03 * result["der(rotor.w)"],
+                               rtol=1e-9, atol=1e-12)
+
+
+def test_a_flange_without_a_velocity_state_is_refused(tmp_path):
+    (tmp_path / "RigidLoad.yaml").write_text(LOAD)
+    text = CIRCUIT.replace("rotor:   {type: mechanical/rotational/Inertia, J: 0.01 kg*m^2, "
+                           "phi0: 0.01 rad, w0: 0 rad/s}",
+                           "rotor:   {type: mechanical/rotational/Free}")
+    text = text.replace("shaft: [spring.flange_b, rotor.flange_a]",
+                        "shaft: [spring.flange_b, rotor.flange, load.flange]")
+    text = text.replace("  end:   [rotor.flange_b, load.flange]\n", "")
+    (tmp_path / "circuit.yaml").write_text(text)
+    with pytest.raises(StructureError, match=r"der\(der\(load.flange.phi\)\) needs"):
+        hydronet.load(tmp_path / "circuit.yaml").compile()
