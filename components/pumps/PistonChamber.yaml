@@ -29,10 +29,15 @@ doc: >
   z_ddot^(0) = -R omega^2 sin(theta) tan(alpha) + 2 R omega cos(theta)
   dalpha/dt / cos(alpha)^2 + h dalpha/dt^2 with h = d2z/dalpha2 (section 5):
   by A10 the missing part -M_p g^2 d2alpha/dt2 belongs on the left-hand side
-  of the plate equation, J_eff = J + M_p sum g^2 (about 1.05e-3 kg m^2), which
-  the swash-plate inertia must carry (hydronet cannot yet take the second
-  derivative of a flange angle inside this part). For a locked plate alpha
-  is constant and all swash-rate terms vanish, so the part is exact there.
+  of the plate equation, J_eff = J + M_p sum g^2 (about 1.07e-3 kg m^2 at
+  12.7 deg). A movable plate gets it from pumps/SwashPlatePistonInertia, one
+  per piston (pumps/SwashPlate includes them), which puts
+  M_p g^2 der(der(alpha)) on the plate flange. It is not written here as
+  g der(der(flange.phi)) because hydronet refuses der(der(x)) of a flange held
+  by a rotational/Fixed or PrescribedAngle (no velocity state), and the
+  locked-swash validation circuits hold the plate that way. For a locked plate
+  alpha is constant and all swash-rate terms vanish, so the part is exact
+  there.
 ports:
   port: {domain: hydraulic, doc: 'the chamber (kidney passage of the cylinder block)'}
   flange: {domain: rotational, doc: 'the swash plate, at the swash angle alpha; flange.tau is the reaction of the piston torque'}

@@ -128,6 +128,12 @@ class ScalarPrinter(PythonCodePrinter):
     def _print_Abs(self, expr):
         return f"abs({self._print(expr.args[0])})"
 
+    def _print_Minimum(self, expr):
+        return f"min({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+
+    def _print_Maximum(self, expr):
+        return f"max({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+
     def _print_Min(self, expr):
         return self._nested("min", expr.args)
 

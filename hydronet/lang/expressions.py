@@ -34,8 +34,57 @@ class Der(sympy.Function):
     nargs = 1
 
 
+class Maximum(sympy.Function):
+    """max(a, b). sympy's own Max compares its arguments symbolically every time an
+    expression is rebuilt (9 s of the 13.7 s flattening of the pump, profiled);
+    this one only folds numbers and equal arguments. d/da = H(a - b)."""
+
+    nargs = 2
+    is_real = True
+
+    @classmethod
+    def eval(cls, a, b):
+        if a.is_Number and b.is_Number:
+            return a if a >= b else b
+        if a == b:
+            return a
+        return None
+
+    def fdiff(self, argindex=1):
+        a, b = self.args
+        return sympy.Heaviside(a - b if argindex == 1 else b - a)
+
+
+class Minimum(sympy.Function):
+    """min(a, b), as `Maximum`. d/da = H(b - a)."""
+
+    nargs = 2
+    is_real = True
+
+    @classmethod
+    def eval(cls, a, b):
+        if a.is_Number and b.is_Number:
+            return a if a <= b else b
+        if a == b:
+            return a
+        return None
+
+    def fdiff(self, argindex=1):
+        a, b = self.args
+        return sympy.Heaviside(b - a if argindex == 1 else a - b)
+
+
+def _fold(function):
+    def folded(*arguments):
+        result = arguments[0]
+        for argument in arguments[1:]:
+            result = function(result, argument)
+        return result
+    return folded
+
+
 def _clip(x, lower, upper):
-    return sympy.Min(sympy.Max(x, lower), upper)
+    return Minimum(Maximum(x, lower), upper)
 
 
 FUNCTIONS = {
@@ -45,7 +94,7 @@ FUNCTIONS = {
     "atan2": (2, sympy.atan2), "sinh": (1, sympy.sinh), "cosh": (1, sympy.cosh),
     "tanh": (1, sympy.tanh), "abs": (1, sympy.Abs), "sign": (1, sympy.sign),
     "floor": (1, sympy.floor), "mod": (2, sympy.Mod),
-    "min": (None, sympy.Min), "max": (None, sympy.Max), "clip": (3, _clip),
+    "min": (None, _fold(Minimum)), "max": (None, _fold(Maximum)), "clip": (3, _clip),
     "der": (1, Der),
 }
 CONSTANTS = {"pi": sympy.pi, "time": TIME}
@@ -323,7 +372,8 @@ def evaluate(expr, values: dict | None = None) -> float:
         symbols = sorted(expr.free_symbols, key=str)
         arguments = [float(values[s]) for s in symbols]
         try:
-            number = sympy.lambdify(symbols, expr, modules="math")(*arguments)
+            number = sympy.lambdify(symbols, expr, modules=[
+                {"Maximum": max, "Minimum": min}, "math"])(*arguments)
             number = float(number)
         except (ArithmeticError, ValueError, TypeError) as error:
             raise ValueError(f"{expr} cannot be computed ({error})") from None

@@ -14,7 +14,8 @@ import pytest
 import sympy
 
 from hydronet.errors import ExpressionError, Location
-from hydronet.lang.expressions import Der, evaluate, parse_equation, parse_expression
+from hydronet.lang.expressions import (Der, Maximum, Minimum, evaluate, parse_equation,
+                                      parse_expression)
 
 x, y, p = (sympy.Symbol(n, real=True) for n in ("x", "y", "p"))
 
@@ -58,8 +59,13 @@ def test_conditionals_comparisons_and_logic():
 
 def test_functions_der_and_fluid_calls():
     assert parse_expression("sqrt(x)") == sympy.sqrt(x)
-    assert parse_expression("clip(x, 0, 1)") == sympy.Min(sympy.Max(x, 0), 1)
-    assert parse_expression("max(x, y, 1)") == sympy.Max(x, y, 1)
+    assert parse_expression("clip(x, 0, 1)") == Minimum(Maximum(x, 0), 1)
+    assert parse_expression("max(x, 1, 2)") == Maximum(Maximum(x, 1), 2)
+    assert float(parse_expression("min(2, 3)")) == 2.0  # numbers fold
+    # d/dx max(x, y) = H(x - y), d/dy = H(y - x)
+    assert sympy.diff(Maximum(x, y), x) == sympy.Heaviside(x - y)
+    assert sympy.diff(Minimum(x, y), y) == sympy.Heaviside(x - y)
+    assert parse_expression("max(x, y, 1)") == Maximum(Maximum(x, y), 1)
     assert parse_expression("der(x)") == Der(x)
     call = parse_expression("fluid.rho(p)")
     assert type(call).__name__ == "fluid.rho" and call.args == (p,)
