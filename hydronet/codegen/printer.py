@@ -18,7 +18,10 @@ class ScalarPrinter(PythonCodePrinter):
     """PythonCodePrinter with hydronet's names and a few numba-safe forms."""
 
     def __init__(self, names: dict, tables: dict | None = None):
-        super().__init__({"fully_qualified_modules": True, "standard": "python3"})
+        # order="none": print terms in sympy's canonical argument order instead of
+        # sorting them again (a third of codegen time on the pump, profiled).
+        super().__init__({"fully_qualified_modules": True, "standard": "python3",
+                          "order": "none"})
         self.names = names
         # TableData -> identifier of its module-level arrays (identifier_X, _Y, _SLOPE),
         # filled on first use; the generator writes the arrays into the module header
