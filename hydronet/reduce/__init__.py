@@ -42,7 +42,8 @@ def reduce_system(flat: FlatSystem) -> ReducedSystem:
     residuals, differentiated, twice = expand_derivatives(flat)
     kept, aliases, state_names, groups = eliminate_aliases(flat, residuals, differentiated)
     kept = resolve_second_derivatives(kept, aliases, twice, state_names,
-                                      {name: flat.variables[name].origin for name in twice})
+                                      {name: flat.variables[name].origin for name in twice},
+                                      set(flat.variables))
     kept, state_names, demoted = _demote_port_states(flat, kept, state_names)
     states = []
     for name in state_names:

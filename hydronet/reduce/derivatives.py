@@ -87,8 +87,26 @@ def expand_derivatives(flat: FlatSystem) -> tuple[list, list, list]:
     return residuals, list(differentiated), list(twice)
 
 
+def _prescribed_acceleration(kept: list, name: str, variables: set):
+    """d2/dt2 of x when an equation fixes x = f(parameters, time) (a Fixed or a
+    prescribed-angle flange): 0 for a held flange. None if there is no such equation."""
+    target = sympy.Symbol(name, real=True)
+    for residual, _ in kept:
+        if target not in residual.free_symbols:
+            continue
+        others = [s for s in residual.free_symbols if s != target]
+        if any(str(s) in variables or str(s).startswith("der(") for s in others):
+            continue
+        coefficient = differentiate(residual, target)
+        if coefficient.has(target) or coefficient == 0:
+            continue
+        position = -residual.xreplace({target: sympy.Integer(0)}) / coefficient
+        return differentiate(differentiate(position, TIME), TIME)
+    return None
+
+
 def resolve_second_derivatives(kept: list, aliases: dict, twice: list, states: list,
-                               origins: dict) -> list:
+                               origins: dict, variables: set = frozenset()) -> list:
     """Replace each der(der(x)) by der(v), where x's kinematic equation der(x) = v
     names another state v (as Inertia's der(phi) == w, Mass's der(s) == v).
 
@@ -113,11 +131,14 @@ def resolve_second_derivatives(kept: list, aliases: dict, twice: list, states: l
             if other.is_Symbol and str(other) in state_set and abs(coefficient) == 1:
                 rate = (-coefficient / terms[target]) * der_symbol(str(other))
                 break
-        if representative not in state_set or rate is None:
+        if rate is None:
+            rate = _prescribed_acceleration(kept, representative, variables)
+        if rate is None:
             origin = origins[name]
             raise StructureError(
                 f"der(der({name})) needs {representative} to be a state with a kinematic "
-                f"equation der({representative}) == v, where v is a state itself",
+                f"equation der({representative}) == v, where v is a state itself, or to be "
+                "fixed by parameters and time",
                 location=origin.location, instance=origin.instance,
                 fix="connect the flange to a body that declares its velocity as a state "
                     "(mechanical/rotational/Inertia, mechanical/translational/Mass)")

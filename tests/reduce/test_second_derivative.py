@@ -62,3 +62,42 @@ def test_a_flange_without_a_velocity_state_is_refused(tmp_path):
     (tmp_path / "circuit.yaml").write_text(text)
     with pytest.raises(StructureError, match=r"der\(der\(load.flange.phi\)\) needs"):
         hydronet.load(tmp_path / "circuit.yaml").compile()
+
+
+TIMER = """schema_version: 1
+component: Timer
+doc: A clock, so that the circuit has a state to integrate.
+variables:
+  clock: {unit: s, start: 0, doc: elapsed time}
+equations:
+  - {name: ticks, eq: "der(clock) == 1"}
+"""
+
+HELD = """schema_version: 1
+circuit: held_load
+components:
+  drive:   {type: control/Sine, amplitude: 0.1, frequency: 50 Hz}
+  motor:   {type: mechanical/rotational/PrescribedAngle}
+  load:    {type: RigidLoad, J2: 0.03 kg*m^2}
+  housing: {type: mechanical/rotational/Fixed, phi0: 0.2 rad}
+  still:   {type: RigidLoad, J2: 0.05 kg*m^2}
+  timer:   {type: Timer}
+nodes:
+  angle:  [drive.output, motor.angle]
+  shaft:  [motor.flange, load.flange]
+  mount:  [housing.flange, still.flange]
+simulation: {t_end: 0.05 s, rtol: 1e-10, atol: 1e-12, max_step: 0.1 ms}
+"""
+
+
+def test_a_prescribed_or_held_flange_gives_its_own_acceleration(tmp_path):
+    # On a prescribed angle 0.1 sin(2 pi 50 t) the load needs the torque
+    # J2 * d2/dt2 = -J2 0.1 (2 pi 50)^2 sin(2 pi 50 t); on a held flange none.
+    (tmp_path / "RigidLoad.yaml").write_text(LOAD)
+    (tmp_path / "Timer.yaml").write_text(TIMER)
+    (tmp_path / "held.yaml").write_text(HELD)
+    result = hydronet.load(tmp_path / "held.yaml").compile().simulate()
+    omega = 2 * math.pi * 50
+    expected = -0.03 * 0.1 * omega**2 * np.sin(omega * result.t)
+    np.testing.assert_allclose(result["load.flange.tau"], expected, rtol=1e-9, atol=1e-9)
+    assert np.all(result["still.flange.tau"] == 0.0)
