@@ -32,12 +32,7 @@ def _overrides(pairs) -> dict:
             raise HydronetError(f"--set '{pair}' is not NAME=VALUE",
                                 fix="write e.g. --set chamber.V=0.5L or --set tank.p='2 bar'")
         name, value = pair.split("=", 1)
-        value = value.strip()
-        try:
-            number = float(value)
-            overrides[name.strip()] = number
-        except ValueError:
-            overrides[name.strip()] = value
+        overrides[name.strip()] = _number_or_text(value.strip())
     return overrides
 
 

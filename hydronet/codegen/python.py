@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import hashlib
 import itertools
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -377,14 +376,12 @@ class Generator:
         return lines, used
 
     # ------------------------------------------------------------- functions
-    def function(self, signature: str, doc: str, items: list, tail: list[str]) -> list[str]:
+    def function(self, signature: str, doc: str, items: list, tail: list[str],
+                 tail_symbols: set) -> list[str]:
+        """A function: reads of the states and parameters used (by the body or by the
+        tail lines, whose symbols the caller names), the body, then the tail."""
         body, used = self.body(items, "    ")
-        tail_used = set()
-        for symbol in list(self.names):
-            name = self.names[symbol]
-            if any(_mentions(line, name) for line in tail):
-                tail_used.add(symbol)
-        head = self.unpack(used | tail_used, "    ")
+        head = self.unpack(used | tail_symbols, "    ")
         return [f"def {signature}:", f'    """{doc}"""'] + head + body + tail
 
     def derivatives_function(self):
@@ -395,24 +392,27 @@ class Generator:
             tail.append(f"    dx[{k}] = {self.names[state.derivative]}  # der({state.name})")
         tail.append("    return dx")
         return self.function("derivatives(t, x, p, w)",
-                             "Time derivatives of the states, in STATE_NAMES order.", items, tail)
+                             "Time derivatives of the states, in STATE_NAMES order.", items, tail,
+                             {state.derivative for state in self.states})
 
     def jacobian_function(self):
         items, gradients = self.primal(for_jacobian=True)
         n = len(self.states)
         tail = [f"    jac = np.zeros(({n}, {n}))"]
         sparsity = []
+        tail_symbols = set()
         for row, state in enumerate(self.states):
             for column, value in sorted(gradients.get(state.derivative, {}).items()):
                 if value == 0:
                     continue
                 sparsity.append((row, column))
+                tail_symbols |= value.free_symbols
                 tail.append(f"    jac[{row}, {column}] = {self.print(value)}  "
                             f"# d der({state.name}) / d {self.states[column].name}")
         tail.append("    return jac")
         return self.function("jacobian(t, x, p, w)",
                              "Exact Jacobian d(derivatives)/dx, from symbolic forward mode.",
-                             items, tail), tuple(sparsity)
+                             items, tail, tail_symbols), tuple(sparsity)
 
     def outputs_function(self, output_names):
         items, _ = self.primal(for_jacobian=False, everything=True)
@@ -421,7 +421,8 @@ class Generator:
             tail.append(f"    y[{k}] = {self.names[sympy.Symbol(name, real=True)]}  # {name}")
         tail.append("    return y")
         return self.function("outputs(t, x, p, w)",
-                             "Every observable, in OUTPUT_NAMES order.", items, tail)
+                             "Every observable, in OUTPUT_NAMES order.", items, tail,
+                             {sympy.Symbol(name, real=True) for name in output_names})
 
     def parameters_function(self):
         lines = ["def derived_parameters(p):",
@@ -495,10 +496,6 @@ class Generator:
 
 def _floats(values) -> str:
     return "[" + ", ".join(repr(float(v)) for v in values) + "]"
-
-
-def _mentions(line: str, name: str) -> bool:
-    return re.search(rf"(?<![\w.]){re.escape(name)}(?!\w)", line) is not None
 
 
 def generate(reduced: ReducedSystem, describe_file=None) -> GeneratedModel:

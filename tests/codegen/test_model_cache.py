@@ -13,8 +13,11 @@ def test_second_compile_comes_from_the_cache(tmp_path, monkeypatch):
     assert len(entries) == 1
     model = hydronet.load(EXAMPLE)
     import hydronet.model as model_module
-    monkeypatch.setattr(model_module, "reduce_system",
-                        lambda flat: (_ for _ in ()).throw(AssertionError("reduced again")))
+
+    def reduce_again(flat):
+        raise AssertionError("the second compile reduced the model again")
+
+    monkeypatch.setattr(model_module, "reduce_system", reduce_again)
     second = model.compile(backend="scipy")
     assert second.source == first.source
     assert second.reduced.flat is model.flat
