@@ -21,6 +21,7 @@ class Statement:
     target: sympy.Symbol
     expression: sympy.Expr
     comment: str = ""
+    plain: bool = False      # printed as it is, kept out of shared-subexpression extraction
 
 
 def derivative_symbol(target: sympy.Symbol, seed: str) -> sympy.Symbol:

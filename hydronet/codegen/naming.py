@@ -10,7 +10,7 @@ import keyword
 import re
 
 RESERVED = {"math", "np", "t", "x", "p", "w", "dx", "jac", "y", "step", "residual",
-            "slope", "iteration", "float", "min", "max", "abs", "range"}
+            "slope", "iteration", "i", "float", "min", "max", "abs", "range"}
 
 
 def _base(name: str) -> str:
@@ -35,14 +35,17 @@ class Namer:
         self.by_name: dict[str, str] = {}
         self.taken: set[str] = set(RESERVED)
 
-    def __call__(self, name: str) -> str:
-        if name in self.by_name:
-            return self.by_name[name]
-        base = _base(name)
+    def __call__(self, name: str, suffix: str = "") -> str:
+        """The identifier of a name; with a suffix, of something derived from it
+        (``pump.piston[i].p`` and "elements" give ``pump_piston_i_p_elements``)."""
+        key = f"{name}\0{suffix}" if suffix else name
+        if key in self.by_name:
+            return self.by_name[key]
+        base = _base(name) + (f"_{suffix}" if suffix else "")
         candidate, k = base, 2
         while candidate in self.taken:
             candidate = f"{base}_{k}"
             k += 1
         self.taken.add(candidate)
-        self.by_name[name] = candidate
+        self.by_name[key] = candidate
         return candidate

@@ -27,6 +27,7 @@ import sympy
 from ..lang.expressions import TIME
 from ..version import __version__ as _version
 from ..reduce.reduced import Assignment, ImplicitBlock, ReducedSystem
+from . import loops
 from .forward import Statement, propagate
 from .naming import Namer
 from .printer import ScalarPrinter
@@ -71,7 +72,9 @@ class Generator:
     def __init__(self, reduced: ReducedSystem, describe_file=None):
         self.reduced = reduced
         self.describe_file = describe_file or (lambda f: Path(f).name if f else "?")
-        self.names = _Names(Namer())
+        self.namer = Namer()
+        self.names = _Names(self.namer)
+        self.saved_names: dict = {}
         self.names[TIME] = "t"
         self.tables: dict = {}  # TableData -> identifier, filled by the printer
         self.printer = ScalarPrinter(self.names, self.tables)
@@ -117,25 +120,65 @@ class Generator:
                              f"{parameter.name} [{parameter.unit or '1'}]")
         return lines
 
-    def body(self, items: list, indent: str) -> tuple[list[str], set]:
-        """Source lines for Statements (shared subexpressions extracted) and raw
-        line blocks; also the set of symbols read."""
-        items = self.isolate_branches(items)
-        statements = [item for item in items if isinstance(item, Statement)]
+    def body(self, items: list, indent: str, live_out: set) -> tuple[list[str], set]:
+        """Source lines for Statements and Blocks, with the statements of array
+        elements written once in loops (codegen/loops.py) and shared
+        subexpressions extracted; also the set of symbols read. ``live_out``
+        are the symbols the function's tail reads."""
+        segments = loops.schedule(self.isolate_branches(items))
+        self.arrays_for(segments, live_out)
+        return self.emit(segments, indent)
+
+    def arrays_for(self, segments: list, live_out: set) -> None:
+        """Name an array for every loop value read after its loop, and print later
+        reads of element k as array[k] (until restore_names)."""
+        readers: dict = {}
+        for position, segment in enumerate(segments):
+            statements = ([s for unit in segment.units for s in unit]
+                          if isinstance(segment, loops.Loop) else [segment])
+            for statement in statements:
+                for symbol in loops.reads_of(statement):
+                    readers.setdefault(symbol, set()).add(position)
+        self.loop_arrays = {}       # id(template Statement) -> array identifier
+        self.block_copies = {}      # position of a Loop -> [(scalar name, array[k])]
+        for position, segment in enumerate(segments):
+            if not isinstance(segment, loops.Loop):
+                continue
+            for unit, template in zip(segment.units, segment.templates):
+                elements = [statement.target for statement in unit]
+                outside = [readers.get(s, set()) - {position} for s in elements]
+                if not any(outside) and not (set(elements) & live_out):
+                    continue
+                array = self.namer(str(template.target).replace(
+                    f"{segment.group}[i]", f"{segment.group}[:]"))
+                self.loop_arrays[id(template)] = array
+                for k, symbol in enumerate(elements):
+                    scalar = self.names[symbol]
+                    if any(isinstance(segments[q], loops.Block) for q in outside[k]):
+                        self.block_copies.setdefault(position, []).append(
+                            (scalar, f"{array}[{k}]"))
+                    self.saved_names.setdefault(symbol, scalar)
+                    self.names[symbol] = f"{array}[{k}]"
+
+    def restore_names(self) -> None:
+        for symbol, name in self.saved_names.items():
+            self.names[symbol] = name
+        self.saved_names = {}
+
+    def emit(self, segments: list, indent: str) -> tuple[list[str], set]:
+        statements = [s for s in segments if isinstance(s, Statement) and not s.plain]
         prefix = f"shared_{next(self.shared)}_"
         temporaries = sympy.numbered_symbols(prefix, cls=sympy.Symbol, real=True)
         replacements, reduced = sympy.cse([s.expression for s in statements],
                                           symbols=temporaries, order="canonical")
         temporary = dict(replacements)
         order = {symbol: k for k, (symbol, _) in enumerate(replacements)}
+        shortened = {id(s): e for s, e in zip(statements, reduced)}
         used: set = set()
         for _, expression in replacements:
             used |= expression.free_symbols
-        for expression in reduced:
-            used |= expression.free_symbols
         emitted: set = set()
         lines: list[str] = []
-        reduced_iter = iter(reduced)
 
         def needed(expression, out):
             for item in sorted(expression.free_symbols, key=lambda s: order.get(s, -1)):
@@ -143,12 +186,20 @@ class Generator:
                     needed(temporary[item], out)
                     out.append(item)
 
-        for item in items:
-            if not isinstance(item, Statement):
-                lines.extend(item[0])
-                used |= item[1]
+        for position, item in enumerate(segments):
+            if isinstance(item, loops.Block):
+                lines.extend(item.lines)
+                used |= item.reads
                 continue
-            expression = next(reduced_iter)
+            if isinstance(item, loops.Loop):
+                loop_lines, loop_used = self.loop(item, indent)
+                lines += loop_lines
+                used |= loop_used
+                for scalar, element in self.block_copies.get(position, []):
+                    lines.append(f"{indent}{scalar} = {element}  # read by the loop below")
+                continue
+            expression = shortened.get(id(item), item.expression)
+            used |= expression.free_symbols
             shared: list = []
             needed(expression, shared)
             for symbol in shared:
@@ -159,6 +210,61 @@ class Generator:
             lines.append(f"{indent}{self.names[item.target]} = {self.print(expression)}")
         return lines, used
 
+    def loop(self, loop: "loops.Loop", indent: str) -> tuple[list[str], set]:
+        """One for-loop over the elements of an array: element inputs read by
+        slot, the templates, then the stores of what is read after the loop."""
+        group, count = loop.group, loop.count
+        inner = indent + "    "
+        written = {template.target for template in loop.templates}
+        inputs = sorted({s for template in loop.templates for s in template.expression.free_symbols
+                         if s not in written and loops.element_pattern(group, "i").search(str(s))},
+                        key=str)
+        lines = [f"{indent}# {group}[i] for i in 0..{count - 1}: {len(loop.templates)} "
+                 f"statements, written once for the {count} elements"]
+        arrays = [self.loop_arrays[id(t)] for t in loop.templates if id(t) in self.loop_arrays]
+        lines += [f"{indent}{array} = np.empty({count})" for array in arrays]
+        reads, used = [], set()
+        for symbol in inputs:
+            elements = [loops.concrete(symbol, group, k) for k in range(count)]
+            source, comment, before = self.element_source(symbol, elements)
+            lines += [f"{indent}{line}" for line in before]
+            reads.append(f"{inner}{self.names[symbol]} = {source}  # {comment}")
+            if before:
+                used |= set(elements)
+        lines.append(f"{indent}for i in range({count}):")
+        lines += reads
+        body, body_used = self.emit(loop.templates, inner)
+        lines += body
+        used |= {s for s in body_used
+                 if s not in written and not loops.element_pattern(group, "i").search(str(s))}
+        for template in loop.templates:
+            if id(template) in self.loop_arrays:
+                lines.append(f"{inner}{self.loop_arrays[id(template)]}[i] = "
+                             f"{self.names[template.target]}")
+        return lines, used
+
+    def element_source(self, symbol, elements: list) -> tuple[str, str, list[str]]:
+        """How a loop reads element i of an input: (expression, comment, lines
+        before the loop)."""
+        for vector, index, items in (("x", self.state_index, self.states),
+                                     ("p", self.parameter_index, self.reduced.parameters)):
+            if all(e in index for e in elements):
+                slots = [index[e] for e in elements]
+                what = items[slots[0]]
+                kind = "state " if vector == "x" else ""
+                comment = f"{kind}{symbol} [{what.unit or '1'}]"
+                stride = slots[1] - slots[0]
+                if slots == [slots[0] + stride * k for k in range(len(slots))]:
+                    offset = f" + {stride}*i" if stride != 1 else " + i"
+                    return f"{vector}[{slots[0]}{offset}]", comment, []
+                table = self.namer(str(symbol), "slots")
+                return (f"{vector}[{table}[i]]", comment,
+                        [f"{table} = {tuple(slots)!r}"])
+        gathered = self.namer(str(symbol), "elements")
+        values = ", ".join(self.print(e) for e in elements)
+        return (f"{gathered}[i]", f"{symbol}, gathered before the loop",
+                [f"{gathered} = np.array(({values},))"])
+
     def isolate_branches(self, items: list) -> list:
         """Move each conditional expression into its own statement, printed as it is.
 
@@ -167,12 +273,12 @@ class Generator:
         positive in that branch) out of the branch and evaluate them always.
         """
         result = []
-        counter = itertools.count()
         for item in items:
             if not isinstance(item, Statement) or not item.expression.has(sympy.Piecewise):
                 result.append(item)
                 continue
             extracted = []
+            counter = itertools.count()   # per statement, so array elements get equal names
 
             def lift(expression):
                 if isinstance(expression, sympy.Piecewise):
@@ -185,8 +291,7 @@ class Generator:
 
             expression = lift(item.expression)
             for symbol, piecewise in extracted:
-                line = f"    {self.names[symbol]} = {self.print(piecewise)}"
-                result.append(([line], piecewise.free_symbols))
+                result.append(Statement(symbol, piecewise, plain=True))
             result.append(Statement(item.target, expression, item.comment))
         return result
 
@@ -303,7 +408,7 @@ class Generator:
         final_lines, final_used = self.raw(inner_statements, indent)
         lines += final_lines
         used |= final_used | set(block.tearing)
-        items = [(lines, used)]
+        items = [loops.Block(lines, used, set(block.tearing) | {a.target for a in block.inner})]
         if for_jacobian:
             items.extend(self.implicit_derivatives(block, gradients, seed_names, slope_entries,
                                                    indent))
@@ -315,14 +420,18 @@ class Generator:
         fixed = dict(gradients)
         for tear in block.tearing:
             fixed[tear] = {}
+        # partials at fixed tears get names of their own, so that every symbol is
+        # assigned once (codegen/loops.py can then loop over array elements)
+        fixed_names = {key: f"{name} at fixed {block.tearing[0]}"
+                       for key, name in seed_names.items()}
         items: list = []
         for assignment in block.inner:
             items.extend(propagate(Statement(assignment.target, assignment.expression), fixed,
-                                   seed_names))
+                                   fixed_names))
         residual_gradients = []
         for i, (residual, _) in enumerate(block.residuals):
-            target = sympy.Symbol(f"residual_{i}", real=True)
-            items.extend(propagate(Statement(target, residual), fixed, seed_names))
+            target = sympy.Symbol(f"residual_{i} of {block.tearing[0]}", real=True)
+            items.extend(propagate(Statement(target, residual), fixed, fixed_names))
             residual_gradients.append(fixed[target])
         columns = sorted({key for g in residual_gradients for key in g})
         lines = []
@@ -357,7 +466,8 @@ class Generator:
                     symbol = sympy.Symbol(f"d({tear})/d({seed_names[key]})", real=True)
                     lines.append(f"{indent}{self.names[symbol]} = block_solution[{k}, {c}]")
                     tear_gradients[tear][key] = symbol
-        items.append((lines, used))
+        items.append(loops.Block(lines, used, {symbol for tear in block.tearing
+                                               for symbol in tear_gradients[tear].values()}))
         gradients.update(tear_gradients)
         for assignment in block.inner:
             items.extend(propagate(Statement(assignment.target, assignment.expression),
@@ -376,53 +486,64 @@ class Generator:
         return lines, used
 
     # ------------------------------------------------------------- functions
-    def function(self, signature: str, doc: str, items: list, tail: list[str],
-                 tail_symbols: set) -> list[str]:
+    def function(self, signature: str, doc: str, items: list, tail, tail_symbols: set):
         """A function: reads of the states and parameters used (by the body or by the
-        tail lines, whose symbols the caller names), the body, then the tail."""
-        body, used = self.body(items, "    ")
+        tail, whose symbols the caller names), the body, then the tail lines, which
+        `tail()` prints after the body (an element stored by a loop reads as
+        array[k] there)."""
+        body, used = self.body(items, "    ", tail_symbols)
         head = self.unpack(used | tail_symbols, "    ")
-        return [f"def {signature}:", f'    """{doc}"""'] + head + body + tail
+        lines = [f"def {signature}:", f'    """{doc}"""'] + head + body + tail()
+        self.restore_names()
+        return lines
 
     def derivatives_function(self):
         items, _ = self.primal(for_jacobian=False)
-        n = len(self.states)
-        tail = [f"    dx = np.empty({n})"]
-        for k, state in enumerate(self.states):
-            tail.append(f"    dx[{k}] = {self.names[state.derivative]}  # der({state.name})")
-        tail.append("    return dx")
+
+        def tail():
+            lines = [f"    dx = np.empty({len(self.states)})"]
+            for k, state in enumerate(self.states):
+                lines.append(f"    dx[{k}] = {self.names[state.derivative]}  # der({state.name})")
+            return lines + ["    return dx"]
+
         return self.function("derivatives(t, x, p, w)",
                              "Time derivatives of the states, in STATE_NAMES order.", items, tail,
                              {state.derivative for state in self.states})
 
     def jacobian_function(self):
         items, gradients = self.primal(for_jacobian=True)
-        n = len(self.states)
-        tail = [f"    jac = np.zeros(({n}, {n}))"]
-        sparsity = []
-        tail_symbols = set()
+        entries = []
         for row, state in enumerate(self.states):
             for column, value in sorted(gradients.get(state.derivative, {}).items()):
-                if value == 0:
-                    continue
-                sparsity.append((row, column))
-                tail_symbols |= value.free_symbols
-                tail.append(f"    jac[{row}, {column}] = {self.print(value)}  "
-                            f"# d der({state.name}) / d {self.states[column].name}")
-        tail.append("    return jac")
-        return self.function("jacobian(t, x, p, w)",
-                             "Exact Jacobian d(derivatives)/dx, from symbolic forward mode.",
-                             items, tail, tail_symbols), tuple(sparsity)
+                if value != 0:
+                    entries.append((row, column, value))
+
+        def tail():
+            lines = [f"    jac = np.zeros(({len(self.states)}, {len(self.states)}))"]
+            for row, column, value in entries:
+                lines.append(f"    jac[{row}, {column}] = {self.print(value)}  "
+                             f"# d der({self.states[row].name}) / d {self.states[column].name}")
+            return lines + ["    return jac"]
+
+        tail_symbols = set().union(*(value.free_symbols for _, _, value in entries))
+        return (self.function("jacobian(t, x, p, w)",
+                              "Exact Jacobian d(derivatives)/dx, from symbolic forward mode.",
+                              items, tail, tail_symbols),
+                tuple((row, column) for row, column, _ in entries))
 
     def outputs_function(self, output_names):
         items, _ = self.primal(for_jacobian=False, everything=True)
-        tail = [f"    y = np.empty({len(output_names)})"]
-        for k, name in enumerate(output_names):
-            tail.append(f"    y[{k}] = {self.names[sympy.Symbol(name, real=True)]}  # {name}")
-        tail.append("    return y")
+        symbols = [sympy.Symbol(name, real=True) for name in output_names]
+
+        def tail():
+            lines = [f"    y = np.empty({len(output_names)})"]
+            for k, (name, symbol) in enumerate(zip(output_names, symbols)):
+                lines.append(f"    y[{k}] = {self.names[symbol]}  # {name}")
+            return lines + ["    return y"]
+
         return self.function("outputs(t, x, p, w)",
                              "Every observable, in OUTPUT_NAMES order.", items, tail,
-                             {sympy.Symbol(name, real=True) for name in output_names})
+                             set(symbols))
 
     def parameters_function(self):
         lines = ["def derived_parameters(p):",

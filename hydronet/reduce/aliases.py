@@ -2,7 +2,8 @@
 
 Most equations of a connected network are aliases (node across equalities,
 two-port flow balances). Each alias set keeps one representative, preferring
-a state, then a variable declared by a component over a port variable; every
+a state, then a variable declared by a component over a port variable, then
+the name outside component arrays; every
 other member becomes ``±representative`` and disappears from the system. The
 names stay reachable as observables.
 """
@@ -84,7 +85,10 @@ def eliminate_aliases(flat: FlatSystem, residuals: list, differentiated: list):
 
     def rank(name):
         variable = flat.variables[name]
-        return (name not in differentiated_set, _KIND_RANK.get(variable.kind, 9), order[name])
+        # fewer array indices first: a node shared by every element of an array is
+        # better named by the part outside it (codegen can then loop over the array)
+        return (name not in differentiated_set, _KIND_RANK.get(variable.kind, 9),
+                name.count("["), order[name])
 
     aliases = {}
     replacements = {}

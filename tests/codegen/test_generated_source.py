@@ -74,6 +74,8 @@ def test_every_assignment_has_an_origin_comment_pointing_at_its_equation(path):
             continue
         if re.match(r"^\s+\w+ = \w+ - step", line):
             continue
+        if re.match(r"^\s+\w+ = \w+\[i\]  # ", line):
+            continue  # a loop reads element i of a value gathered before the loop
         targets += 1
         comment = COMMENT.match(lines[k - 1])
         if comment is None and lines[k - 1].strip().startswith("# circuit (node)"):

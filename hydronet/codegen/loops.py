@@ -1,0 +1,229 @@
+"""Loops over `count` arrays: one template in place of N pasted copies.
+
+A component array (``pump.cylinder`` with ``count: 9``) flattens into nine
+copies of the same equations. Where the statements of element k are those of
+element 0 with the index renamed, and element k reads only itself and values
+outside the array, the generator writes them once, in a ``for i in range(9):``
+loop, with ``pump.cylinder[i]`` in the names and comments.
+
+The steps, in order:
+
+1. *Templates.* Each statement's target names its element: the last ``[k]`` of
+   the target (for ``d(a[3].x)/d(seed)`` and ``branch(a[3].x)#0``, of ``a[3].x``).
+   Renaming ``a[k]`` to ``a[i]`` in every symbol gives its template; the N
+   statements with the same template form a *unit*. A unit is loopable when it
+   holds every element 0..N-1 once and no statement reads another element.
+2. *Dependencies.* A graph of the units (reads after writes, and rewrites after
+   reads) is kept acyclic: a loopable unit on a cycle (element 3 needs a value
+   that needs element 5) is split back into its N statements.
+3. *Schedule.* A topological order that keeps extending the open loop while it
+   can, so that consecutive units of the same array share one loop.
+
+What crosses a loop's boundary: element states and parameters are read inside
+the loop through their vector slot (``x[1 + i]``, ``p[347 + 38*i]``); element
+values that anything after the loop reads are stored in an array (one per
+template) and read back as ``array[k]``.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import networkx
+import sympy
+
+from .forward import Statement
+
+_LAST_INDEX = re.compile(r"\[(\d+)\](?!.*\[\d+\])")
+
+
+@dataclass
+class Block:
+    """Pre-printed lines (an algebraic loop): what they read and write."""
+    lines: list
+    reads: set
+    writes: set
+
+
+@dataclass
+class Loop:
+    group: str                       # "pump.cylinder"
+    count: int
+    units: list = field(default_factory=list)    # [[Statement of element 0..N-1], ...]
+    templates: list = field(default_factory=list)  # the units' Statements with [i]
+
+
+def owner(name: str) -> str:
+    """The variable a statement target stands for (strip der(), d()/d(), branch())."""
+    if name.startswith("d(") and ")/d(" in name:
+        return owner(name[2:].split(")/d(")[0])
+    if name.startswith("branch(") and ")#" in name:
+        return owner(name[len("branch("):name.rindex(")#")])
+    if name.startswith("der(") and name.endswith(")"):
+        return owner(name[len("der("):-1])
+    return name
+
+
+def element_of(target) -> tuple[str, int] | None:
+    """(array, index) of the element a target belongs to, or None. A derivative
+    of a value outside arrays by an element's state, d(torque)/d(piston[3].p),
+    belongs to that element: the Jacobian has one such column per element."""
+    name = str(target)
+    for candidate in (owner(name), _seed(name)):
+        match = _LAST_INDEX.search(candidate) if candidate else None
+        if match:
+            return candidate[:match.start()], int(match.group(1))
+    return None
+
+
+def _seed(name: str) -> str | None:
+    for prefix in ("branch(", ""):
+        if name.startswith(prefix + "d(") and ")/d(" in name:
+            return name.split(")/d(", 1)[1]
+    return None
+
+
+def element_pattern(group: str, index: int | str):
+    return re.compile(r"(?<![\w.\]])" + re.escape(f"{group}[{index}]"))
+
+
+class Renamer:
+    """Symbols of one element renamed to the template's [i], with a cache."""
+
+    def __init__(self):
+        self.cache: dict = {}
+
+    def symbol(self, symbol, group: str, index: int):
+        key = (symbol, group, index)
+        if key not in self.cache:
+            text = str(symbol)
+            renamed = element_pattern(group, index).sub(f"{group}[i]", text)
+            self.cache[key] = symbol if renamed == text else sympy.Symbol(renamed, real=True)
+        return self.cache[key]
+
+    def statement(self, statement: Statement, group: str, index: int) -> Statement | None:
+        """The template of a statement, or None when it reads another element."""
+        others = re.compile(r"(?<![\w.\]])" + re.escape(group) + r"\[(\d+)\]")
+        mapping = {}
+        for item in statement.expression.free_symbols:
+            renamed = self.symbol(item, group, index)
+            if any(int(k) != index for k in others.findall(str(item))):
+                return None
+            if renamed is not item:
+                mapping[item] = renamed
+        expression = statement.expression.xreplace(mapping) if mapping else statement.expression
+        comment = element_pattern(group, index).sub(f"{group}[i]", statement.comment)
+        return Statement(self.symbol(statement.target, group, index), expression, comment,
+                         statement.plain)
+
+
+def concrete(template_symbol, group: str, index: int):
+    return sympy.Symbol(element_pattern(group, "i").sub(f"{group}[{index}]",
+                                                        str(template_symbol)), real=True)
+
+
+def reads_of(item) -> set:
+    return item.expression.free_symbols if isinstance(item, Statement) else item.reads
+
+
+def writes_of(item) -> set:
+    return {item.target} if isinstance(item, Statement) else item.writes
+
+
+def schedule(items: list) -> list:
+    """Items regrouped into Statements, Blocks and Loops, in a valid order."""
+    renamer = Renamer()
+    written: dict = {}
+    for item in items:
+        for symbol in writes_of(item):
+            written[symbol] = written.get(symbol, 0) + 1
+    counts: dict = {}
+    candidates: dict = {}          # (group, template target, template expression) -> positions
+    templates: dict = {}           # position -> template Statement
+    for position, item in enumerate(items):
+        if not isinstance(item, Statement) or written[item.target] > 1:
+            continue
+        element = element_of(item.target)
+        if element is None:
+            continue
+        group, index = element
+        counts[group] = max(counts.get(group, 0), index + 1)
+        template = renamer.statement(item, group, index)
+        if template is None:
+            continue
+        templates[position] = template
+        key = (group, template.target, template.expression, template.plain)
+        candidates.setdefault(key, []).append((index, position))
+    unit_of = list(range(len(items)))      # position -> unit id (its first position)
+    loop_units: dict = {}                  # unit id -> (group, [positions by index])
+    for (group, *_), members in candidates.items():
+        indices = sorted(index for index, _ in members)
+        if counts[group] < 2 or indices != list(range(counts[group])):
+            continue
+        positions = [position for _, position in sorted(members)]
+        unit = min(positions)
+        for position in positions:
+            unit_of[position] = unit
+        loop_units[unit] = (group, positions)
+
+    while True:
+        graph = _unit_graph(items, unit_of)
+        cyclic = [unit for component in networkx.strongly_connected_components(graph)
+                  if len(component) > 1 for unit in component if unit in loop_units]
+        if not cyclic:
+            break
+        for unit in cyclic:
+            for position in loop_units.pop(unit)[1]:
+                unit_of[position] = position
+    return _ordered(items, graph, loop_units, templates, counts)
+
+
+def _unit_graph(items: list, unit_of: list):
+    graph = networkx.DiGraph()
+    graph.add_nodes_from(set(unit_of))
+    last_writer: dict = {}
+    readers: dict = {}
+    for position, item in enumerate(items):
+        unit = unit_of[position]
+        for symbol in reads_of(item):
+            if symbol in last_writer and last_writer[symbol] != unit:
+                graph.add_edge(last_writer[symbol], unit)
+            readers.setdefault(symbol, set()).add(unit)
+        for symbol in writes_of(item):
+            for earlier in readers.get(symbol, set()) | ({last_writer[symbol]}
+                                                      if symbol in last_writer else set()):
+                if earlier != unit:
+                    graph.add_edge(earlier, unit)
+            last_writer[symbol] = unit
+            readers[symbol] = set()
+    return graph
+
+
+def _ordered(items, graph, loop_units, templates, counts) -> list:
+    """Kahn's order: extend the open loop first, then scalars, then a new loop."""
+    remaining = {unit: graph.in_degree(unit) for unit in graph}
+    ready = {unit for unit, degree in remaining.items() if degree == 0}
+    result: list = []
+    open_group = None
+    while ready:
+        same = [u for u in ready if u in loop_units and loop_units[u][0] == open_group]
+        scalars = [u for u in ready if u not in loop_units]
+        unit = min(same or scalars or ready)
+        ready.discard(unit)
+        if unit in loop_units:
+            group, positions = loop_units[unit]
+            if open_group != group or not result or not isinstance(result[-1], Loop):
+                result.append(Loop(group, counts[group]))
+                open_group = group
+            result[-1].units.append([items[p] for p in positions])
+            result[-1].templates.append(templates[positions[0]])
+        else:
+            result.append(items[unit])
+            open_group = None
+        for successor in graph.successors(unit):
+            remaining[successor] -= 1
+            if remaining[successor] == 0:
+                ready.add(successor)
+    if any(remaining[u] > 0 for u in remaining):
+        raise RuntimeError("codegen: the statements have a dependency cycle")
+    return result
