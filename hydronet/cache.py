@@ -4,11 +4,13 @@
 ``~/.cache/hydronet``. Reduction and code generation (sympy) are the slow
 part of `Model.compile`; their result is stored under a hash of everything
 it depends on (the flat system as text, the nominal values, the hydronet
-version), so a second compile of the same circuit skips them. A cache entry
+version and the source of its reduce and codegen stages, so that an edited
+checkout never reads a stale model), so a second compile of the same circuit skips them. A cache entry
 that cannot be read is rebuilt, never trusted.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import pickle
@@ -26,9 +28,21 @@ def cache_folder() -> Path:
     return Path(base) / "hydronet"
 
 
+@functools.cache
+def _pipeline_digest() -> str:
+    """Hash of the source files that turn a flat system into generated code."""
+    digest = hashlib.sha256()
+    package = Path(__file__).parent
+    for path in sorted([*package.glob("reduce/*.py"), *package.glob("codegen/*.py")]):
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
 def model_key(flat) -> str:
     nominals = ",".join(f"{v.name}:{v.nominal!r}" for v in flat.variables.values())
-    text = "\n".join([__version__, str(flat), nominals, repr(sorted(flat.node_aliases.items()))])
+    text = "\n".join([__version__, _pipeline_digest(), str(flat), nominals,
+                      repr(sorted(flat.node_aliases.items()))])
     return hashlib.sha256(text.encode()).hexdigest()
 
 
