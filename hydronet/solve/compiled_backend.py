@@ -48,7 +48,7 @@ from ..results import SolverStatistics
 from .registry import register_backend
 from .scipy_backend import ScipyBackend
 
-BACKEND_VERSION = "1"
+BACKEND_VERSION = "2"
 NEWTON_MODES = ("rate_memory", "scipy")
 
 _COMPILED: dict = {}      # cache key -> compiled functions, for this process
@@ -82,6 +82,8 @@ class CompiledFunctions:
         self.source_file = source_file
         self.seconds = seconds          # wall time of loading + compiling
         self.from_cache = from_cache    # True when numba's disk cache had them all
+        self.technology = "numba"       # or "C": the translated text, by the C compiler
+        self.library = None
 
 
 def _write_module(folder: Path, key: str, source: str) -> Path | None:
@@ -125,6 +127,10 @@ def _compile(generated: GeneratedModel) -> CompiledFunctions:
         if cached is not None:
             return cached
         started = time.perf_counter()
+        compiled = _compile_c(generated, key, started)
+        if compiled is not None:
+            _COMPILED[key] = compiled
+            return compiled
         folder = cache_folder() / "numba" / key
         path = _write_module(folder, key, generated.source)
         if path is not None:
@@ -150,6 +156,28 @@ def _compile(generated: GeneratedModel) -> CompiledFunctions:
                                      from_cache=use_cache and hits == 3)
         _COMPILED[key] = compiled
         return compiled
+
+
+def _compile_c(generated: GeneratedModel, key: str, started: float):
+    """The model built by the system C compiler (c_build.py), or None when there
+    is no compiler, the cache folder is not writable, or the text has no C
+    translation (then numba compiles the Python text itself)."""
+    from . import c_build
+    folder = cache_folder() / "c" / key
+    built_before = (folder / "model.so").exists()
+    try:
+        library = c_build.build_library(generated.source, len(generated.state_names), folder)
+    except OSError:
+        return None
+    if library is None:
+        return None
+    derivatives, jacobian, outputs, handle = c_build.adapters(
+        library, len(generated.state_names), len(generated.output_names))
+    compiled = CompiledFunctions(derivatives, jacobian, outputs, source_file=folder / "model.c",
+                                 seconds=time.perf_counter() - started, from_cache=built_before)
+    compiled.library = handle    # keeps the shared library loaded while the functions live
+    compiled.technology = "C"
+    return compiled
 
 
 class CompiledBackend(ScipyBackend):

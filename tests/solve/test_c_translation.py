@@ -1,0 +1,102 @@
+"""The compiled backend's C path: the generated Python translated to C
+(hydronet/codegen/c.py), built by the system compiler (hydronet/solve/c_build.py).
+
+The translation must compute exactly what the Python text computes (same
+operations in the same order, so equal bits), fall back to numba where it
+does not know a construct or there is no compiler, and report a model that
+raises in C as the Python text would.
+"""
+import ast
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("numba", reason="the compiled backend needs numba")
+
+import hydronet  # noqa: E402
+from hydronet.codegen.c import Untranslatable, translate  # noqa: E402
+from hydronet.solve import c_build, compiled_backend  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+CIRCUITS = [ROOT / "circuits" / "examples" / "orifice_discharge.yaml",
+            ROOT / "circuits" / "validation" / "pump_fe_9.yaml",
+            ROOT / "tests" / "data" / "pump_bench.yaml",      # loops over a count array
+            ROOT / "tests" / "data" / "nonlinear_loop.yaml"]   # a Newton loop (for ... else)
+
+needs_compiler = pytest.mark.skipif(c_build.c_compiler() is None, reason="no C compiler")
+
+
+def _python_functions(generated):
+    namespace = {}
+    exec(compile(generated.source, "generated", "exec"), namespace)
+    return namespace
+
+
+@needs_compiler
+@pytest.mark.parametrize("path", CIRCUITS, ids=lambda p: p.stem)
+def test_c_functions_give_the_bits_of_the_python_text(path, tmp_path):
+    generated = hydronet.load(path).compile(backend="scipy").generated
+    n = len(generated.state_names)
+    library = c_build.build_library(generated.source, n, tmp_path / "build")
+    assert library is not None and library.exists()
+    c_functions = c_build.adapters(library, n, len(generated.output_names))[:3]
+    python = _python_functions(generated)
+    p = python["derived_parameters"](np.array(generated.parameter_values, dtype=float))
+    x0 = python["initial_state"](p)
+    rng = np.random.default_rng(7)
+    for t in (0.0, 1.7e-3, 0.0123):
+        x = x0 * (1 + 0.02 * rng.standard_normal(n)) + 1e3 * rng.standard_normal(n)
+        for name, c_function in zip(("derivatives", "jacobian", "outputs"), c_functions):
+            w = python["initial_work"](p)
+            expected = python[name](t, x.copy(), p, w.copy())
+            got = c_function(t, x.copy(), p, w.copy())
+            assert np.array_equal(expected, got, equal_nan=True), name
+
+
+def test_python_modulo_and_table_lookups_keep_their_python_meaning():
+    source = '''
+import math
+import numpy as np
+TABLE_T_X = np.array([0.0, 1.0, 3.0])
+TABLE_T_Y = np.array([0.0, 10.0, 30.0])
+TABLE_T_SLOPE = np.array([0.0, 10.0, 10.0, 0.0])
+
+def derivatives(t, x, p, w):
+    """doc"""
+    a = (x[0] - 1.5) % 1.0
+    b = np.interp(x[1], TABLE_T_X, TABLE_T_Y)
+    c = TABLE_T_SLOPE[np.searchsorted(TABLE_T_X, x[1], side='right')]
+    dx = np.empty(3)
+    dx[0] = a
+    dx[1] = b
+    dx[2] = c
+    return dx
+'''
+    text = translate(source, 3)
+    assert "hn_mod(" in text and "hn_interp(" in text and "hn_searchsorted_right(" in text
+    assert "static const double TABLE_T_X[3] = {0.0, 1.0, 3.0};" in text
+
+
+def test_an_unknown_construct_is_refused_so_numba_takes_over():
+    source = "def derivatives(t, x, p, w):\n    q = np.linalg.solve(a, b)\n    return q\n"
+    with pytest.raises(Untranslatable):
+        translate(source, 1)
+    ast.parse(source)  # the text itself is fine Python
+
+
+@needs_compiler
+def test_the_backend_uses_c_and_without_a_compiler_numba(tmp_path, monkeypatch):
+    path = ROOT / "circuits" / "examples" / "orifice_discharge.yaml"
+    monkeypatch.setenv("HYDRONET_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(compiled_backend, "_COMPILED", {})
+    with_c = hydronet.load(path).compile(backend="compiled")
+    assert with_c.backend.functions.technology == "C"
+    monkeypatch.setenv("HYDRONET_NO_C", "1")
+    monkeypatch.setattr(compiled_backend, "_COMPILED", {})
+    with_numba = hydronet.load(path).compile(backend="compiled")
+    assert with_numba.backend.functions.technology == "numba"
+    a, b = with_c.simulate(t_end=0.05), with_numba.simulate(t_end=0.05)
+    # the same arithmetic under the same kernel: the same steps and values
+    assert a.statistics.steps == b.statistics.steps
+    assert np.allclose(a["chamber.p"], b["chamber.p"], rtol=1e-12, atol=0)
