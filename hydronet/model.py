@@ -175,6 +175,9 @@ class CompiledModel:
         if interval:
             count = int(np.floor((t_end - t_start) / interval + 1e-9)) + 1
             output_times = t_start + interval * np.arange(count)
+            # rounding may put the last point a hair beyond t_end (0.6000000000000001),
+            # where the solver never gets: it is t_end itself
+            output_times[-1] = min(output_times[-1], t_end)
             if output_times[-1] < t_end - 1e-12 * max(1.0, abs(t_end)):
                 output_times = np.append(output_times, t_end)
         # Absolute tolerance per state, scaled by its nominal magnitude (1e5 for pressures).

@@ -21,6 +21,11 @@ def clean_derivative(expr: sympy.Expr) -> sympy.Expr:
     if not expr.has(sympy.DiracDelta, sympy.Derivative):
         return expr
     expr = expr.replace(lambda e: isinstance(e, sympy.DiracDelta), lambda e: sympy.Integer(0))
+    # the chain rule through an inner function leaves Subs(Derivative(f(xi), xi), xi, g):
+    # evaluate the derivative at xi first (fix: d/dt abs(mod(...)) printed 'Subs(...)')
+    expr = expr.replace(lambda e: isinstance(e, sympy.Subs),
+                        lambda e: clean_derivative(e.expr).subs(dict(zip(e.variables,
+                                                                         e.point))))
 
     def evaluate(derivative):
         inner, variables = derivative.expr, derivative.variables

@@ -101,3 +101,15 @@ def test_a_prescribed_or_held_flange_gives_its_own_acceleration(tmp_path):
     expected = -0.03 * 0.1 * omega**2 * np.sin(omega * result.t)
     np.testing.assert_allclose(result["load.flange.tau"], expected, rtol=1e-9, atol=1e-9)
     assert np.all(result["still.flange.tau"] == 0.0)
+
+
+def test_chain_rule_through_mod_inside_abs_gives_a_plain_derivative():
+    # sympy leaves Subs(Derivative(Mod(xi, 2 pi), xi), xi, 3x + 1) for d/dx of
+    # abs(mod(3x + 1, 2 pi) - pi); d mod(u, c)/du = 1 almost everywhere
+    import sympy
+
+    from hydronet.reduce.derivatives import differentiate
+    x = sympy.Symbol("x", real=True)
+    result = differentiate(sympy.Abs(sympy.Mod(3 * x + 1, 2 * sympy.pi) - sympy.pi), x)
+    assert not result.atoms(sympy.Subs, sympy.Derivative)
+    assert result.subs(x, 0.2) == 3 * sympy.sign(sympy.Mod(1.6, 2 * sympy.pi) - sympy.pi)

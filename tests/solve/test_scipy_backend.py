@@ -53,6 +53,13 @@ def test_output_interval_gives_a_regular_grid(orifice):
     assert np.max(np.abs(result["chamber.p"] - exact)) < 1e-6 * 99e5   # dense output
 
 
+def test_output_grid_ends_at_t_end_when_rounding_overshoots(orifice):
+    # 0.6 / 1e-5 = 60000 intervals; 1e-5 * 60000 is 0.6000000000000001 in floats,
+    # a point the solver never reaches: it must be t_end itself, not dropped
+    result = orifice.simulate(t_end=0.6, output_interval=1e-5)
+    assert len(result.t) == 60001 and result.t[-1] == 0.6
+
+
 def test_result_names_frames_and_csv(orifice, tmp_path):
     result = orifice.simulate(t_end=0.05)
     assert "chamber.p" in result and "outlet.p" in result and "der(chamber.p)" in result
