@@ -7,7 +7,9 @@ searched in this order, first match wins:
 1. folders given explicitly (``--lib DIR`` on the CLI, ``library_paths=``),
 2. the folder of the circuit file being loaded,
 3. the folders in the ``HYDRONET_PATH`` environment variable (``os.pathsep``-separated),
-4. the built-in library that ships with hydronet (``components/`` in the source tree).
+4. the folders of the base circuits a circuit file extends (``extends: V1.yaml``,
+   lang.circuit_extends), nearest base first,
+5. the built-in library that ships with hydronet (``components/`` in the source tree).
 """
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ import re
 from pathlib import Path
 
 from ..errors import LibraryError, Location, SchemaError, did_you_mean
+from .circuit_extends import is_circuit_extends, merge_circuit_extends
 from .definitions import Definition, build_definition
 from .schema import parse_file_spec
 from .source import load_yaml
@@ -85,6 +88,12 @@ class Library:
 
     def load_file(self, path: Path, type_name: str, _chain: tuple = ()) -> Definition:
         raw = load_yaml(path)
+        if is_circuit_extends(raw):  # 'extends: V1.yaml': merge the base circuit in
+            raw = merge_circuit_extends(raw)
+            for base_file in raw.base_files:  # parts beside a base circuit are found too
+                folder = base_file.parent.resolve()
+                if folder not in self.folders:
+                    self.folders.insert(len(self.folders) - 1, folder)
         spec = parse_file_spec(raw)
         if spec.component is not None and spec.component != Path(path).stem:
             raise SchemaError(f"the file declares component '{spec.component}' but is named "

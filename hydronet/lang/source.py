@@ -24,10 +24,19 @@ class Mapping(dict):
     file: str | None = None
     line: int | None = None
     key_lines: dict
+    # file of each key written in another file than the mapping itself (a circuit's
+    # merged `extends`, lang.circuit_extends); None for a mapping read from one file
+    key_files: dict | None = None
+
+    def file_of(self, key) -> str | None:
+        """The file that wrote `key` (the mapping's own file unless merged from another)."""
+        return (self.key_files or {}).get(key, self.file)
 
     def location(self, key=None) -> Location:
-        line = self.key_lines.get(key, self.line) if key is not None else self.line
-        return Location(self.file, line)
+        if key is None:
+            return Location(self.file, self.line)
+        key_lines = getattr(self, "key_lines", {})
+        return Location(self.file_of(key), key_lines.get(key, self.line))
 
 
 class _Loader(yaml.SafeLoader):
