@@ -259,3 +259,57 @@ def test_load_sensing_controller_clips_and_unwinds_as_section_10_1():
     zero = crossings(t, command, 0.0, rising=False)[0]
     assert zero - t1 == pytest.approx((1 + kp * e2) / (-ki * e2), abs=1e-5)
     assert zero - t1 == pytest.approx(6.6167, abs=1e-4)
+
+
+# ------------------------------------------------- ideal-kinematic swash angle
+TRIANGLE_CIRCUIT = """
+schema_version: 1
+circuit: control_triangle_wave
+components:
+  wave: {type: control/ShaftSynchronousTriangleWave, amplitude: 0.35 deg, offset: 12.7 deg,
+         phase: 30 deg, shaft_speed: 1500 rpm, harmonic_order: 9}
+  drive: {type: mechanical/rotational/PrescribedAngle}
+  damper: {type: mechanical/rotational/Damper, d: 2.0}
+  ground: {type: mechanical/rotational/Fixed}
+nodes:
+  signal: [wave.output, drive.angle]
+  plate: [drive.flange, damper.flange_b]
+  frame: [damper.flange_a, ground.flange]
+simulation: {t_end: 0.02 s, max_step: 1e-4 s, output_interval: 5e-6 s}
+"""
+
+
+def test_shaft_synchronous_triangle_wave_and_its_exact_slope(tmp_path):
+    """Section 10.3: alpha = alpha_bar + d_alpha (2/pi) asin(sin(N theta + psi)),
+    theta = omega t, with d alpha/dt = +-4 d_alpha f_r. Driving a PrescribedAngle
+    makes hydronet differentiate the block (index reduction); a damper on that
+    flange turns the slope into a torque d * d alpha/dt."""
+    path = tmp_path / "control_triangle_wave.yaml"
+    path.write_text(TRIANGLE_CIRCUIT)
+    result = hydronet.load(path).compile().simulate()
+    t, alpha = result.t, result["wave.output"]
+    omega, pistons, psi = 1500 * 2 * pi / 60, 9, pi / 6
+    mean, half_height, damping = 12.7 * pi / 180, 0.35 * pi / 180, 2.0
+    f_r = pistons * 1500 / 60
+    x = pistons * omega * t + psi
+    # Closed form of the spec, away from the corners where asin(sin x) loses
+    # digits: 1e-12 rad absolute (double rounding of angles of order 0.2 rad).
+    exact = mean + half_height * 2 / pi * np.arcsin(np.sin(x))
+    assert np.max(np.abs(alpha - exact)) < 1e-12
+    assert result["drive.flange.phi"] == pytest.approx(alpha, abs=1e-15)
+    # Peaks and troughs at mean +- half_height: the 5 us grid passes within
+    # 2.5 us of a corner, so within slope * 2.5e-6 s = 1.4e-5 rad of it.
+    assert alpha.max() == pytest.approx(mean + half_height, abs=1.5e-5)
+    assert alpha.min() == pytest.approx(mean - half_height, abs=1.5e-5)
+    # The slope, through the damper torque: exactly +-4 d_alpha f_r, the sign of
+    # cos x (rising where cos x > 0), to 1e-9 relative away from the corners.
+    slope = 4 * half_height * f_r
+    torque = result["damper.tau"]
+    clear = np.abs(np.cos(x)) > 1e-6
+    assert torque[clear] == pytest.approx(damping * slope * np.sign(np.cos(x[clear])), rel=1e-9)
+    # Rising through the mean where N theta + psi = 2 k pi.
+    rising = crossings(t, alpha, mean, rising=True)
+    k = np.round((pistons * omega * rising + psi) / (2 * pi))
+    assert len(rising) == 4  # 20 ms at 225 Hz, the first upward crossing at 3.70 ms
+    # 1e-9 s: linear interpolation on a straight flank is exact up to rounding
+    assert np.max(np.abs(rising - (2 * pi * k - psi) / (pistons * omega))) < 1e-9
