@@ -1,7 +1,7 @@
 """The pump bench: speed per simulated second, cold and warm compile, and how
 setup grows with the number of pistons (BENCHMARKS.md, "The seed bench").
 
-    python benchmarks/bench_seed.py [--circuit FILE] [--t-end 0.1] [--runs 3]
+    python benchmarks/bench_seed.py [--circuit FILE] [--t-end 0.1] [--runs 3] [--backend NAME]
 
 Each pipeline stage (parse + flatten, reduce, codegen, backend compile) is
 timed apart, for 9, 18 and 36 pistons, with the caches off, so the growth of
@@ -24,8 +24,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-DEFAULT_CIRCUIT = ROOT / "circuits" / "validation" / "pump_locked_swash.yaml"
-PISTON_PARAMETER = "pump.pistons"
+DEFAULT_CIRCUIT = ROOT / "circuits" / "seed" / "V1.yaml"   # the full seed bench
+PISTON_PARAMETERS = ("pump.pistons", "swash.pistons")      # the pump and its swash plate
 
 _STAGES = """
 import json, sys, time
@@ -65,10 +65,10 @@ def _python(code, *args, env=None) -> str:
     return completed.stdout.strip().splitlines()[-1]
 
 
-def stages(circuit, pistons, backend, cache_folder) -> dict:
+def stages(circuit, pistons, parameters, backend, cache_folder) -> dict:
     env = {**os.environ, "HYDRONET_NO_CACHE": "1", "HYDRONET_CACHE_DIR": cache_folder}
-    return json.loads(_python(_STAGES, str(circuit), json.dumps({PISTON_PARAMETER: pistons}),
-                              backend, env=env))
+    overrides = {name: pistons for name in parameters}
+    return json.loads(_python(_STAGES, str(circuit), json.dumps(overrides), backend, env=env))
 
 
 def compile_times(circuit, backend, runs) -> tuple[float, float]:
@@ -102,9 +102,12 @@ def main(argv=None) -> int:
     parser.add_argument("--t-end", type=float, default=0.1, help="simulated seconds per run")
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--pistons", type=int, nargs="*", default=[9, 18, 36])
+    parser.add_argument("--piston-parameters", nargs="*", default=list(PISTON_PARAMETERS),
+                        help="the parameters that set the number of pistons")
+    parser.add_argument("--backend", default=None, help="default: the default backend")
     args = parser.parse_args(argv)
     from hydronet.solve import default_backend
-    backend = default_backend()
+    backend = args.backend or default_backend()
     circuit = Path(args.circuit)
     print(f"pump bench: {circuit.relative_to(ROOT) if circuit.is_relative_to(ROOT) else circuit}"
           f", backend {backend}, median of {args.runs}")
@@ -123,7 +126,7 @@ def main(argv=None) -> int:
     print(header)
     with tempfile.TemporaryDirectory() as folder:
         for pistons in args.pistons:
-            s = stages(circuit, pistons, backend, folder)
+            s = stages(circuit, pistons, args.piston_parameters, backend, folder)
             total = s["parse_flatten"] + s["reduce"] + s["codegen"] + s["backend"]
             print(f"{pistons:>7} {s['states']:>6} {s['lines']:>7} {s['parse_flatten']:>13.2f} "
                   f"{s['reduce']:>7.2f} {s['codegen']:>8.2f} {s['backend']:>8.2f} {total:>7.2f}")

@@ -28,22 +28,26 @@ def derivative_symbol(target: sympy.Symbol, seed: str) -> sympy.Symbol:
     return sympy.Symbol(f"d({target})/d({seed})", real=True)
 
 
-def propagate(statement: Statement, gradients: dict, seed_names: dict) -> list[Statement]:
+def propagate(statement: Statement, gradients: dict, seed_names: dict,
+              partial=None) -> list[Statement]:
     """Derivative statements of one assignment; records its gradient in place.
 
     ``gradients`` maps a symbol to {seed key: expression or symbol}; symbols not
     in it do not depend on any seed. ``seed_names`` names each seed key.
+    ``partial(statement, symbol)`` differentiates (default: symbolically, every
+    time; codegen/loops.py's Partials does it once per array template).
     """
     total: dict = {}
     for item in sorted(statement.expression.free_symbols, key=str):
         inner = gradients.get(item)
         if not inner:
             continue
-        partial = differentiate(statement.expression, item)
-        if partial == 0:
+        slope = (partial(statement, item) if partial is not None
+                 else differentiate(statement.expression, item))
+        if slope == 0:
             continue
         for key, derivative in inner.items():
-            total[key] = total.get(key, sympy.Integer(0)) + partial * derivative
+            total[key] = total.get(key, sympy.Integer(0)) + slope * derivative
     result = {}
     statements = []
     for key in sorted(total, key=lambda k: seed_names[k]):

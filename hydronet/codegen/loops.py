@@ -92,6 +92,7 @@ class Renamer:
 
     def __init__(self):
         self.cache: dict = {}
+        self.expressions: dict = {}
 
     def symbol(self, symbol, group: str, index: int):
         key = (symbol, group, index)
@@ -101,20 +102,62 @@ class Renamer:
             self.cache[key] = symbol if renamed == text else sympy.Symbol(renamed, real=True)
         return self.cache[key]
 
-    def statement(self, statement: Statement, group: str, index: int) -> Statement | None:
-        """The template of a statement, or None when it reads another element."""
+    def expression(self, expression, group: str, index: int):
+        """(template expression, {symbol: renamed}), or None when it reads another
+        element; cached, since every model function renames the same statements."""
+        key = (expression, group, index)
+        if key not in self.expressions:
+            self.expressions[key] = self._expression(expression, group, index)
+        return self.expressions[key]
+
+    def _expression(self, expression, group, index):
         others = re.compile(r"(?<![\w.\]])" + re.escape(group) + r"\[(\d+)\]")
         mapping = {}
-        for item in statement.expression.free_symbols:
-            renamed = self.symbol(item, group, index)
+        for item in expression.free_symbols:
             if any(int(k) != index for k in others.findall(str(item))):
                 return None
+            renamed = self.symbol(item, group, index)
             if renamed is not item:
                 mapping[item] = renamed
-        expression = statement.expression.xreplace(mapping) if mapping else statement.expression
+        return (expression.xreplace(mapping) if mapping else expression), mapping
+
+    def statement(self, statement: Statement, group: str, index: int) -> Statement | None:
+        """The template of a statement, or None when it reads another element."""
+        renamed = self.expression(statement.expression, group, index)
+        if renamed is None:
+            return None
         comment = element_pattern(group, index).sub(f"{group}[i]", statement.comment)
-        return Statement(self.symbol(statement.target, group, index), expression, comment,
+        return Statement(self.symbol(statement.target, group, index), renamed[0], comment,
                          statement.plain)
+
+
+class Partials:
+    """d(expression)/d(symbol) for forward.propagate, computed once per array
+    template: element k's statement is renamed to its template, the template
+    differentiated (or taken from the cache), and the result renamed back.
+    The pump's nine cylinders cost one symbolic differentiation instead of nine
+    (symbolic differentiation was most of the codegen time)."""
+
+    def __init__(self, renamer: Renamer):
+        self.renamer = renamer
+        self.cache: dict = {}
+
+    def __call__(self, statement: Statement, symbol):
+        from ..reduce.derivatives import differentiate
+        element = element_of(statement.target)
+        renamed = None
+        if element is not None:
+            renamed = self.renamer.expression(statement.expression, *element)
+        if not renamed or not renamed[1]:   # outside arrays, or reads other elements
+            return differentiate(statement.expression, symbol)
+        template, forward = renamed
+        key = (template, self.renamer.symbol(symbol, *element))
+        if key not in self.cache:
+            self.cache[key] = differentiate(*key)
+        backward = {v: k for k, v in forward.items()}
+        if key[1] is not symbol:
+            backward[key[1]] = symbol
+        return self.cache[key].xreplace(backward)
 
 
 def concrete(template_symbol, group: str, index: int):
@@ -130,9 +173,8 @@ def writes_of(item) -> set:
     return {item.target} if isinstance(item, Statement) else item.writes
 
 
-def schedule(items: list) -> list:
+def schedule(items: list, renamer: Renamer) -> list:
     """Items regrouped into Statements, Blocks and Loops, in a valid order."""
-    renamer = Renamer()
     written: dict = {}
     for item in items:
         for symbol in writes_of(item):

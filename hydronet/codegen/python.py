@@ -91,6 +91,8 @@ class Generator:
                 for tear in step.tearing:
                     self.work_slots[tear] = len(self.work_slots)
         self.shared = itertools.count()
+        self.renamer = loops.Renamer()      # array elements to their templates, shared
+        self.partials = loops.Partials(self.renamer)
 
     # ---------------------------------------------------------------- helpers
     def print(self, expression) -> str:
@@ -125,7 +127,7 @@ class Generator:
         elements written once in loops (codegen/loops.py) and shared
         subexpressions extracted; also the set of symbols read. ``live_out``
         are the symbols the function's tail reads."""
-        segments = loops.schedule(self.isolate_branches(items))
+        segments = loops.schedule(self.isolate_branches(items), self.renamer)
         self.arrays_for(segments, live_out)
         return self.emit(segments, indent)
 
@@ -329,7 +331,7 @@ class Generator:
                 statement = Statement(step.target, step.expression, self.comment(step.origin))
                 items.append(statement)
                 if for_jacobian:
-                    items.extend(propagate(statement, gradients, seed_names))
+                    items.extend(propagate(statement, gradients, seed_names, self.partials))
             else:
                 items.extend(self.implicit(step, indent, for_jacobian, gradients, seed_names))
         return items, gradients
@@ -351,14 +353,16 @@ class Generator:
         inner_with_slopes = []
         for statement in inner_statements:
             inner_with_slopes.append(statement)
-            inner_with_slopes.extend(propagate(statement, block_gradients, tear_names))
+            inner_with_slopes.extend(propagate(statement, block_gradients, tear_names,
+                                               self.partials))
         residual_statements = []
         slope_entries = {}
         for i, (residual, _) in enumerate(block.residuals):
             target = sympy.Symbol(f"residual_{i}", real=True)
             statement = Statement(target, residual)
             residual_statements.append(statement)
-            residual_statements.extend(propagate(statement, block_gradients, tear_names))
+            residual_statements.extend(propagate(statement, block_gradients, tear_names,
+                                                 self.partials))
             for j in range(n):
                 slope_entries[(i, j)] = block_gradients[target].get(j, sympy.Integer(0))
         inner = indent + "    "
@@ -427,11 +431,12 @@ class Generator:
         items: list = []
         for assignment in block.inner:
             items.extend(propagate(Statement(assignment.target, assignment.expression), fixed,
-                                   fixed_names))
+                                   fixed_names, self.partials))
         residual_gradients = []
         for i, (residual, _) in enumerate(block.residuals):
             target = sympy.Symbol(f"residual_{i} of {block.tearing[0]}", real=True)
-            items.extend(propagate(Statement(target, residual), fixed, fixed_names))
+            items.extend(propagate(Statement(target, residual), fixed, fixed_names,
+                                   self.partials))
             residual_gradients.append(fixed[target])
         columns = sorted({key for g in residual_gradients for key in g})
         lines = []
@@ -471,7 +476,7 @@ class Generator:
         gradients.update(tear_gradients)
         for assignment in block.inner:
             items.extend(propagate(Statement(assignment.target, assignment.expression),
-                                   gradients, seed_names))
+                                   gradients, seed_names, self.partials))
         return items
 
     def raw(self, statements: list, indent: str):

@@ -121,15 +121,17 @@ def _compile(generated: GeneratedModel) -> CompiledFunctions:
     import numba
 
     from . import compiled_bdf
+    from . import c_build
     key = cache_key(generated)
+    process_key = (key, c_build.c_compiler() is not None)   # HYDRONET_NO_C may change
     with _LOCK:
-        cached = _COMPILED.get(key)
+        cached = _COMPILED.get(process_key)
         if cached is not None:
             return cached
         started = time.perf_counter()
         compiled = _compile_c(generated, key, started)
         if compiled is not None:
-            _COMPILED[key] = compiled
+            _COMPILED[process_key] = compiled
             return compiled
         folder = cache_folder() / "numba" / key
         path = _write_module(folder, key, generated.source)
@@ -154,7 +156,7 @@ def _compile(generated: GeneratedModel) -> CompiledFunctions:
         compiled = CompiledFunctions(*functions, source_file=path,
                                      seconds=time.perf_counter() - started,
                                      from_cache=use_cache and hits == 3)
-        _COMPILED[key] = compiled
+        _COMPILED[process_key] = compiled
         return compiled
 
 

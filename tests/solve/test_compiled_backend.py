@@ -142,16 +142,30 @@ def test_parameter_changes_do_not_recompile(orifice):
     assert orifice.backend.functions is before and len(compiled_backend._COMPILED) == count
 
 
-def test_a_second_compile_loads_machine_code_from_the_disk_cache(monkeypatch, tmp_path):
+@pytest.mark.parametrize("technology", ["C", "numba"])
+def test_a_second_compile_loads_machine_code_from_the_disk_cache(monkeypatch, tmp_path,
+                                                                 technology):
+    from hydronet.solve import c_build
+    if technology == "C" and c_build.c_compiler() is None:
+        pytest.skip("no C compiler")
+    if technology == "numba":
+        monkeypatch.setenv("HYDRONET_NO_C", "1")
     monkeypatch.setenv("HYDRONET_CACHE_DIR", str(tmp_path))
     model = hydronet.load(DATA / "chain_rule_discharge.yaml", library_paths=[DATA])
     first = model.compile(backend="compiled")
+    assert first.backend.functions.technology == technology
     key = compiled_backend.cache_key(first.generated)
-    module_file = tmp_path / "numba" / key / f"model_{key}.py"
-    assert module_file.read_text() == first.source   # the cached text is the generated text
+    if technology == "numba":
+        module_file = tmp_path / "numba" / key / f"model_{key}.py"
+        assert module_file.read_text() == first.source  # the cached text is the generated text
+    else:
+        assert (tmp_path / "c" / key / "model.so").is_file()
+        assert "int derivatives(double t" in (tmp_path / "c" / key / "model.c").read_text()
+    assert not first.backend.functions.from_cache
     # forget everything this process holds, as a new process would
-    monkeypatch.delitem(compiled_backend._COMPILED, key)
-    monkeypatch.delitem(sys.modules, f"hydronet_compiled_{key}")
+    monkeypatch.setattr(compiled_backend, "_COMPILED", {})
+    if technology == "numba":
+        monkeypatch.delitem(sys.modules, f"hydronet_compiled_{key}")
     second = model.compile(backend="compiled")
     assert second.backend.functions.from_cache
     assert second.backend.functions is not first.backend.functions
