@@ -39,25 +39,62 @@ def _pipeline_digest() -> str:
     return digest.hexdigest()
 
 
+def _tree(expression, out: list) -> None:
+    """The expression tree as tokens: what str() shows, ten times faster (str(flat)
+    printed every equation and was most of a warm compile's key)."""
+    out.append(type(expression).__name__)
+    if expression.is_Atom:
+        out.append(repr(float(expression)) if expression.is_Float else str(expression))
+        return
+    out.append("(")
+    for argument in expression.args:
+        _tree(argument, out)
+    out.append(")")
+
+
 def model_key(flat) -> str:
-    nominals = ",".join(f"{v.name}:{v.nominal!r}" for v in flat.variables.values())
-    text = "\n".join([__version__, _pipeline_digest(), str(flat), nominals,
-                      repr(sorted(flat.node_aliases.items()))])
-    return hashlib.sha256(text.encode()).hexdigest()
+    """Hash of everything the reduced and generated model depend on."""
+    parts = [__version__, _pipeline_digest(), flat.name, str(flat.file)]
+    for parameter in flat.parameters.values():
+        value = (f"{parameter.value!r}" if parameter.value is not None
+                 else f"= {parameter.binding}")
+        parts.append(f"{parameter.name} {value} [{parameter.unit}] {parameter.structural}")
+    for variable in flat.variables.values():
+        parts.append(f"{variable.name} [{variable.unit}] {variable.kind} {variable.nominal!r} "
+                     f"start {variable.start}")
+    for equation in flat.equations:
+        tokens: list = []
+        _tree(equation.residual, tokens)
+        parts.append(" ".join(tokens) + f" # {equation.origin} {equation.origin.text!r}")
+    parts.append(repr(sorted(flat.node_aliases.items())))
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
 def load_generated(flat):
-    """(reduced, generated) from the cache, or None."""
+    """(reduced, generated) from the cache, or None. ``reduced`` is a callable
+    that reads the reduced system when something asks for it (error messages,
+    ``compiled.reduced``): simulating needs only the generated model, and
+    unpickling sympy expressions is most of a warm compile."""
     if os.environ.get("HYDRONET_NO_CACHE"):
         return None
-    path = cache_folder() / "models" / f"{model_key(flat)}.pickle"
+    stem = cache_folder() / "models" / model_key(flat)
     try:
-        with path.open("rb") as handle:
-            reduced, generated = pickle.load(handle)
+        with Path(f"{stem}.generated.pickle").open("rb") as handle:
+            generated = pickle.load(handle)
     except Exception:  # missing, truncated, or written by another version: rebuild
         return None
-    reduced.flat = flat
-    generated.reduced = reduced
+
+    def reduced():
+        try:
+            with Path(f"{stem}.reduced.pickle").open("rb") as handle:
+                system = pickle.load(handle)
+        except Exception:  # gone since: reduce again (the same flat system, the same result)
+            from .reduce import reduce_system
+            system = reduce_system(flat)
+        system.flat = flat
+        generated.reduced = system
+        return system
+
     return reduced, generated
 
 
@@ -65,15 +102,18 @@ def store_generated(flat, reduced, generated) -> None:
     if os.environ.get("HYDRONET_NO_CACHE"):
         return
     folder = cache_folder() / "models"
+    key = model_key(flat)
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        reduced.flat = None  # the caller's own flat system is put back on load
+        reduced.flat, generated.reduced = None, None  # put back below and on load
         try:
-            payload = pickle.dumps((reduced, generated), protocol=pickle.HIGHEST_PROTOCOL)
+            payloads = {"reduced": pickle.dumps(reduced, protocol=pickle.HIGHEST_PROTOCOL),
+                        "generated": pickle.dumps(generated, protocol=pickle.HIGHEST_PROTOCOL)}
         finally:
-            reduced.flat = flat
-        with tempfile.NamedTemporaryFile(dir=folder, delete=False) as handle:
-            handle.write(payload)
-        os.replace(handle.name, folder / f"{model_key(flat)}.pickle")
+            reduced.flat, generated.reduced = flat, reduced
+        for kind in ("reduced", "generated"):   # generated last: it marks a whole entry
+            with tempfile.NamedTemporaryFile(dir=folder, delete=False) as handle:
+                handle.write(payloads[kind])
+            os.replace(handle.name, folder / f"{key}.{kind}.pickle")
     except Exception:  # an unwritable cache only costs time
         return

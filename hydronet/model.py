@@ -81,18 +81,24 @@ class CompiledModel:
     def __init__(self, model: Model, reduced: ReducedSystem, generated: GeneratedModel,
                  backend: str):
         self.model = model
-        self.reduced = reduced
+        self._reduced = reduced          # or a callable that reads it (the model cache)
         self.generated = generated
         self.backend_name = backend
         self.backend = get_backend(backend)(generated)
         self._parameter_index = {name: k for k, name in enumerate(generated.parameter_names)}
+
+    @property
+    def reduced(self) -> ReducedSystem:
+        if callable(self._reduced):
+            self._reduced = self._reduced()
+        return self._reduced
 
     def _check_outputs(self, outputs) -> None:
         """The circuit's simulation.outputs must name variables the model has."""
         if not outputs:
             return
         known = (set(self.generated.state_names) | set(self.generated.output_names)
-                 | set(self.reduced.aliases) | set(self.model.flat.node_aliases))
+                 | set(self.generated.aliases) | set(self.model.flat.node_aliases))
         for name in outputs:
             if name not in known:
                 raise ParameterError(f"simulation.outputs names '{name}', which the model does "
@@ -188,7 +194,7 @@ class CompiledModel:
         if failure is None:  # an observable that failed on the way is a failure too
             failure = getattr(self.backend, "output_failure", None)
         result = Result(t=t, states=X, outputs=outputs, state_names=self.generated.state_names,
-                        output_names=self.generated.output_names, aliases=self.reduced.aliases,
+                        output_names=self.generated.output_names, aliases=self.generated.aliases,
                         node_aliases=self.model.flat.node_aliases,
                         parameters=dict(zip(self.generated.parameter_names, p.tolist())),
                         statistics=statistics, selected=settings.outputs)

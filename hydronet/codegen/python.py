@@ -49,6 +49,7 @@ class GeneratedModel:
     output_names: tuple
     jacobian_sparsity: tuple         # ((row, column), ...)
     work_size: int
+    aliases: dict                    # eliminated name -> (sign, representative), from reduced
     reduced: ReducedSystem
 
     def __str__(self) -> str:
@@ -666,4 +667,5 @@ def generate(reduced: ReducedSystem, describe_file=None) -> GeneratedModel:
         parameter_values=values,
         bound_parameters=tuple(p.name for p in reduced.parameters if p.binding is not None),
         output_names=output_names, jacobian_sparsity=tuple(sparsity),
-        work_size=max(len(generator.work_slots), 1), reduced=reduced)
+        work_size=max(len(generator.work_slots), 1), aliases=dict(reduced.aliases),
+        reduced=reduced)

@@ -51,6 +51,7 @@ class Flattener:
         self.points: dict = {}           # flat port name -> (Port, is_leaf, instance path, type)
         self.fluid: Definition | None = None
         self.fluid_path = "fluid"
+        self._fluid_expanded: dict = {}   # a type's equation -> its fluid calls expanded
         self.numeric_cache: dict = {}
         self.instance_locations: dict = {}  # flat instance name -> where it is declared
         self.tables: dict = {}           # flat table name -> TableData (SI points)
@@ -400,15 +401,22 @@ class Flattener:
                 head = str(item).split(".")[0].split("[")[0]
                 if head in subs:
                     mapping[item] = symbol(join(path, str(item)))
-            residual = equation.residual.xreplace(mapping)
-            residual = self._bind_table_calls(residual, path, equation.location,
-                                              path or "<circuit>")
             try:
-                residual = self._expand_fluid_calls(residual, equation.location)
+                # fluid calls are expanded in the component's own names, once per
+                # equation of a type (not once per instance: nine cylinders, one
+                # expansion), then renamed to the instance; the body's fluid
+                # parameters are circuit-level names the renaming leaves alone
+                local = self._fluid_expanded.get(equation.residual)
+                if local is None:
+                    local = self._expand_fluid_calls(equation.residual, equation.location)
+                    self._fluid_expanded[equation.residual] = local
             except SchemaError as error:
                 error.instance = error.instance or path or "<circuit>"
                 error.what += f" (equation '{equation.name}' of {definition.type_name})"
                 raise
+            residual = local.xreplace(mapping)
+            residual = self._bind_table_calls(residual, path, equation.location,
+                                              path or "<circuit>")
             self.system.equations.append(FlatEquation(
                 residual, Origin(path, definition.type_name, equation.name, equation.location,
                                  equation.text)))

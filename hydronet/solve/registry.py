@@ -30,11 +30,11 @@ def get_backend(name: str):
 
 
 def default_backend() -> str:
-    """HYDRONET_BACKEND if set, else scipy (the reference, always there).
-
-    The compiled backend is not the default yet: it solves pump-fe-9 at 0.45 x
-    CasADi's time, but numba took more than 4 minutes to compile the
-    455-variable locked-swash pump, against 25 s of reduction and codegen.
-    Ask for it with backend="compiled", --backend compiled or
-    HYDRONET_BACKEND=compiled."""
-    return os.environ.get("HYDRONET_BACKEND") or "scipy"
+    """HYDRONET_BACKEND if set, else ``compiled`` where it is installed (numba; it
+    builds the model with the system C compiler, or numba alone without one),
+    else ``scipy``, the reference, which is always there."""
+    explicit = os.environ.get("HYDRONET_BACKEND")
+    if explicit:
+        return explicit
+    compiled = _BACKENDS.get("compiled")
+    return "compiled" if compiled is not None and compiled[1]() else "scipy"
