@@ -40,9 +40,9 @@ PRELUDE = r"""/* Translated by hydronet from the generated Python module (same o
 #include <math.h>
 #include <string.h>
 
-static double hn_mod(double a, double b) { return a - b * floor(a / b); }  /* Python's a % b */
+__attribute__((unused)) static double hn_mod(double a, double b) { return a - b * floor(a / b); }  /* Python's a % b */
 
-static double hn_interp(double x, const double *xs, const double *ys, int n)
+__attribute__((unused)) static double hn_interp(double x, const double *xs, const double *ys, int n)
 {   /* np.interp: linear, clamped at both ends */
     if (x <= xs[0]) return ys[0];
     if (x >= xs[n - 1]) return ys[n - 1];
@@ -51,7 +51,7 @@ static double hn_interp(double x, const double *xs, const double *ys, int n)
     return ys[lo] + (ys[hi] - ys[lo]) * (x - xs[lo]) / (xs[hi] - xs[lo]);
 }
 
-static int hn_searchsorted_right(const double *xs, int n, double x)
+__attribute__((unused)) static int hn_searchsorted_right(const double *xs, int n, double x)
 {   /* np.searchsorted(xs, x, side='right'): how many xs are <= x */
     int lo = 0, hi = n;
     while (lo < hi) { int mid = (lo + hi) / 2; if (xs[mid] <= x) lo = mid + 1; else hi = mid; }
@@ -64,21 +64,28 @@ class Untranslatable(Exception):
     """The Python text uses something the C translation does not know."""
 
 
-def translate(source: str, state_count: int) -> str:
+def translate(source: str, state_count: int) -> dict:
+    """{function name: C translation unit}: each unit holds the helpers, the
+    tables and one model function, so the compiler can build them in parallel."""
     tree = ast.parse(source)
-    lines = [PRELUDE]
+    header = [PRELUDE]
     arrays: dict = {}          # module-level table name -> length
     for node in tree.body:
         if isinstance(node, ast.Assign) and _is_call(node.value, "np", "array"):
             name = _target_name(node)
             values = ast.literal_eval(node.value.args[0])
             arrays[name] = len(values)
-            lines.append(f"static const double {name}[{len(values)}] = "
-                         f"{{{', '.join(_float(v) for v in values)}}};")
+            header.append(f"static const double {name}[{len(values)}] = "
+                          f"{{{', '.join(_float(v) for v in values)}}};")
+    units = {}
     for node in tree.body:
         if isinstance(node, ast.FunctionDef) and node.name in FUNCTIONS:
-            lines += _Function(node, state_count, arrays).translate()
-    return "\n".join(lines) + "\n"
+            function = _Function(node, state_count, arrays)
+            units[node.name] = "\n".join(header + function.translate())
+    missing = [name for name in FUNCTIONS if name not in units]
+    if missing:
+        raise Untranslatable(f"the module has no function {missing[0]}")
+    return {name: text + "\n" for name, text in units.items()}
 
 
 def _is_call(node, module, name) -> bool:

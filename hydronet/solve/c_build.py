@@ -22,7 +22,7 @@ import numpy as np
 
 from ..codegen.c import FUNCTIONS, Untranslatable, translate
 
-C_FLAGS = ("-O2", "-shared", "-fPIC", "-fno-math-errno")
+C_FLAGS = ("-O2", "-fPIC", "-fno-math-errno")   # no errno: sqrt and friends inline
 
 
 def c_compiler() -> str | None:
@@ -46,18 +46,30 @@ def build_library(source: str, state_count: int, folder: Path) -> Path | None:
     if library.exists():
         return library
     try:
-        text = translate(source, state_count)
+        units = translate(source, state_count)
     except Untranslatable:
         return None
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "model.c").write_text(text)
     with tempfile.TemporaryDirectory(dir=folder) as scratch:
+        # one translation unit per function, compiled side by side (all cores), then linked
+        jobs = []
+        for name, text in units.items():
+            (folder / f"{name}.c").write_text(text)
+            command = [compiler, *C_FLAGS, "-c", "-o", str(Path(scratch) / f"{name}.o"),
+                       str(folder / f"{name}.c")]
+            jobs.append((name, subprocess.Popen(command, stdout=subprocess.PIPE,
+                                                stderr=subprocess.PIPE, text=True)))
+        for name, job in jobs:
+            _, errors = job.communicate()
+            if job.returncode != 0:
+                raise RuntimeError(f"{compiler} could not compile {folder / (name + '.c')}:\n"
+                                   f"{errors[-2000:]}")
         built = Path(scratch) / "model.so"
-        done = subprocess.run([compiler, *C_FLAGS, "-o", str(built), str(folder / "model.c"),
-                               "-lm"], capture_output=True, text=True)
+        objects = [str(Path(scratch) / f"{name}.o") for name in units]
+        done = subprocess.run([compiler, "-shared", "-o", str(built), *objects, "-lm"],
+                              capture_output=True, text=True)
         if done.returncode != 0:
-            raise RuntimeError(f"{compiler} could not compile {folder / 'model.c'}:\n"
-                               f"{done.stderr[-2000:]}")
+            raise RuntimeError(f"{compiler} could not link {folder}:\n{done.stderr[-2000:]}")
         os.replace(built, library)   # atomic: a concurrent build never sees half a file
     return library
 

@@ -175,7 +175,7 @@ def _compile_c(generated: GeneratedModel, key: str, started: float):
         return None
     derivatives, jacobian, outputs, handle = c_build.adapters(
         library, len(generated.state_names), len(generated.output_names))
-    compiled = CompiledFunctions(derivatives, jacobian, outputs, source_file=folder / "model.c",
+    compiled = CompiledFunctions(derivatives, jacobian, outputs, source_file=folder / "derivatives.c",
                                  seconds=time.perf_counter() - started, from_cache=built_before)
     compiled.library = handle    # keeps the shared library loaded while the functions live
     compiled.technology = "C"

@@ -72,8 +72,21 @@ def derivatives(t, x, p, w):
     dx[1] = b
     dx[2] = c
     return dx
+
+def jacobian(t, x, p, w):
+    jac = np.zeros((3, 3))
+    jac[1, 2] = 2.0
+    return jac
+
+def outputs(t, x, p, w):
+    y = np.empty(1)
+    y[0] = x[0]
+    return y
 '''
-    text = translate(source, 3)
+    units = translate(source, 3)
+    assert set(units) == {"derivatives", "jacobian", "outputs"}
+    text = units["derivatives"]
+    assert "out[(1) * 3 + (2)] = 2.0;" in units["jacobian"]
     assert "hn_mod(" in text and "hn_interp(" in text and "hn_searchsorted_right(" in text
     assert "static const double TABLE_T_X[3] = {0.0, 1.0, 3.0};" in text
 

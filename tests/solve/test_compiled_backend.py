@@ -160,7 +160,7 @@ def test_a_second_compile_loads_machine_code_from_the_disk_cache(monkeypatch, tm
         assert module_file.read_text() == first.source  # the cached text is the generated text
     else:
         assert (tmp_path / "c" / key / "model.so").is_file()
-        assert "int derivatives(double t" in (tmp_path / "c" / key / "model.c").read_text()
+        assert "int derivatives(double t" in (tmp_path / "c" / key / "derivatives.c").read_text()
     assert not first.backend.functions.from_cache
     # forget everything this process holds, as a new process would
     monkeypatch.setattr(compiled_backend, "_COMPILED", {})
@@ -326,8 +326,11 @@ def test_library_examples_follow_the_reference_backend(name):
 
 
 @pytest.mark.slow
+# circuits/seed/ is left out: its cases run for up to 1.2 s of pump time (hours on the
+# reference backend); the seed report and tests/pumps check them
 @pytest.mark.parametrize("path", sorted(p for p in (ROOT / "circuits").glob("*/*.yaml")
-                                        if p.name != "pump_fe_9.yaml"),
+                                        if p.name != "pump_fe_9.yaml"
+                                        and p.parent.name != "seed"),
                          ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_every_circuit_of_the_repository_follows_the_reference_backend(path):
     # measured: at most 1.0e-6 of a state's range (the Helmholtz resonator at rtol
