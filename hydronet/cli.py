@@ -4,7 +4,7 @@
     hydronet check FILE
     hydronet codegen FILE [--stage flat|reduced|source]
     hydronet sweep FILE --vary inst.param=V1,V2,... [--output NAME] [--stat final|mean|ptp]
-    hydronet report REPORT.yaml [--quick] [--case NAME]
+    hydronet report REPORT.yaml [--quick] [--case NAME] [--output DIR]
     hydronet components
 
 A mistake in a file or an argument exits with status 2 and one paragraph
@@ -148,10 +148,16 @@ def command_sweep(args) -> int:
 
 
 def command_report(args) -> int:
-    from .report import run_report
+    from .report import default_output_folder, run_report
+    output = args.output or default_output_folder(args.file)
     report = run_report(args.file, quick=args.quick, cases=args.case, workers=args.workers,
-                        backend=args.backend)
+                        backend=args.backend, output=output)
     print(report.table())
+    print(f"\nwrote {len(report.files)} files to {output}:")
+    for path in report.files:
+        print(f"  {path}")
+    for note in report.notes:
+        print(f"  {note}")
     if args.quick:
         return 0 if all(row.measured is not None for row in report.rows) else 1
     return 0 if report.passed else 1
@@ -242,6 +248,10 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--case", action="append", help="run only this case (repeatable)")
     report.add_argument("--workers", type=int, help="processes (default: 2)")
     report.add_argument("--backend", default=None)
+    report.add_argument("--output", metavar="DIR",
+                        help="folder for each case's result (CASE.csv) and the PNG figures "
+                             "(default: ./report_output/NAME, NAME the report file's stem, "
+                             "or its folder's name for report.yaml: ./report_output/seed)")
     report.set_defaults(handler=command_report)
 
     components = commands.add_parser("components", help="list the part library")

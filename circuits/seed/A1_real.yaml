@@ -16,8 +16,13 @@ doc: >
   a psi or U_AC scan only changes the parameter vector (hydronet.sweep). The
   square wave is multiplied by a unit step at active_control_start (t_on,
   default 0.2 s): the LS loop settles with u_AC = 0 first (section 10.5: LS
-  steady state needs 0.15-0.2 s), then active control runs; evaluate at least
-  0.2 s after t_on over the last 2 revolutions (t_end 0.5 s below). A scan
+  steady state needs 0.15-0.2 s), then active control runs; evaluate over the
+  last 2 revolutions of a 1.0 s run, 0.8 s after t_on. 0.2 s after t_on is
+  not enough: when control switches on, the mean p_d sags (to 80 bar at
+  U_AC = 0.5, psi = 0) and the LS loop takes it back to 150 bar over about
+  0.5 s; the window of p_d repeats (ripple.periodic_steady, 2 % of ptp per
+  revolution) from about 0.5 s after t_on here, later in the ideal-dynamic
+  variant (t_end below, and circuits/seed/report.yaml). A scan
   can instead simulate one settled run to t_on and start every case from its
   state at t_start = t_on (simulate(x0=..., t_start=t_on)), which keeps the
   absolute time, hence the shaft angle, continuous (section 10.5 restart
@@ -47,4 +52,4 @@ nodes:
   switch_on: [active_control_switch.output, active_control_gate.input_2]
   active_command: [active_control_gate.output, command_sum.input_2]
   total_command: [command_sum.output, command_saturation.input]   # u = sat(u_LS + u_AC) (10.1)
-simulation: {t_end: 0.5 s}   # t_on 0.2 s + 0.2 s settling + 2 revolutions (0.08 s) and margin (10.5)
+simulation: {t_end: 1.0 s}   # t_on 0.2 s + 0.8 s: the mean p_d recovers from the switch-on sag in ~0.5 s (10.5 "more if the mean pressure is still drifting")
