@@ -55,6 +55,21 @@ def test_cli_report_exits_1_on_a_failed_check(capsys):
     assert main(["report", REPORT, "--quick", "--workers", "1", "--backend", "scipy"]) == 0
 
 
+def test_an_explained_row_outside_its_band_is_shown_and_does_not_fail_the_report(tmp_path):
+    text = open(REPORT).read().replace(
+        "expected: 6, tolerance: 1%}",
+        "expected: 6, tolerance: 1%, explain: 'the mean of this sine is 5 bar by design'}")
+    (tmp_path / "lagged_sine.yaml").write_text(open("tests/data/report/lagged_sine.yaml").read())
+    (tmp_path / "r.yaml").write_text(text)
+    report = run_report(tmp_path / "r.yaml", workers=1, backend="scipy")
+    row = rows_by_quantity(report)["deliberately wrong"]
+    assert row.verdict is False and abs(row.measured - 5.0) < 1e-4   # still measured, outside
+    assert report.passed
+    table = report.table()
+    assert "outside, explained [1]" in table
+    assert "[1] lag, deliberately wrong: the mean of this sine is 5 bar by design" in table
+
+
 # ------------------------------------------------------------------ step figures
 # A load-opening-like profile (control/TimeTable: 1 -> 3 at 0.05 s over a 10 us ramp,
 # back to 1 at 0.15 s) through two first-order lags of 4 ms and 2 ms. The response

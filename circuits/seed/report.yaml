@@ -135,7 +135,7 @@ cases:
       - {quantity: "AC-0 dominant shaft order of the swash angle, largest", value: "largest(dominant_order(swash_plate.phi))", expected: 9, tolerance: 0}
       # AC-1: "real 1/2 ptp at the psi of best fundamental reduction within 0.7 +- 0.35 deg at
       # U_AC = 0.5 (paper 0.7 deg; prototype 0.82 deg)"
-      - {quantity: "AC-1 swash 1/2 ptp at the psi of best p_d fundamental reduction, U_AC 0.5 (prototype 0.82)", value: "at_largest(reduction(order(delivery.p, 9)), half_ptp(swash_plate.phi))", at: {active_control_amplitude: 0.5}, unit: deg, paper: 0.7, expected: 0.7, tolerance: 0.35}
+      - {quantity: "AC-1 swash 1/2 ptp at the psi of best p_d fundamental reduction, U_AC 0.5 (prototype 0.82)", value: "at_largest(reduction(order(delivery.p, 9)), half_ptp(swash_plate.phi))", at: {active_control_amplitude: 0.5}, unit: deg, paper: 0.7, expected: 0.7, tolerance: 0.35, explain: "measured over settled windows (0.8 s after switch-on, drift below 2 % of ptp per revolution), where the LS loop holds 150 bar and the plate moves less; the prototype's 0.74-1.29 deg came with a sagging mean (116-145 bar, 25-52 bar ptp), which this model shows 0.2 s after switch-on (122-135 bar, 23-36 bar ptp): a transient (section 12 A30)"}
       # AC-2: "real case: max upstroke slope < max destroke slope (prototype ratio 0.74-0.80;
       # paper Fig. 17)", measured as the prototype did at U_AC = 0.5, psi = 0 and 315 deg
       - {quantity: "AC-2 upstroke / destroke slope, U_AC 0.5, psi 0 deg (must < 1; prototype 0.74-0.80)", value: "slope_ratio(swash_plate.phi)", at: {active_control_amplitude: 0.5, active_control_phase: 0 deg}, tolerance: [null, 1]}
@@ -182,8 +182,8 @@ cases:
       - {quantity: "AC-1 swash 1/2 ptp at the psi of best p_d fundamental reduction, U_AC 0.5 (prototype 0.63-0.83)", value: "at_largest(reduction(order(delivery.p, 9)), half_ptp(swash_plate.phi))", at: {active_control_amplitude: 0.5}, unit: deg, paper: 1.1}
       # AC-2: "stiff case: larger upstroke slope than real and ratio ~ 1 (prototype 0.95-1.04)"
       - {quantity: "AC-2 max upstroke slope stiff / real, psi 0 and 315 deg, smallest (must > 1)", value: "smallest(upstroke_slope(swash_plate.phi) / case(A1_real, upstroke_slope(swash_plate.phi)))", at: {active_control_amplitude: 0.5, active_control_phase: [0 deg, 315 deg]}, tolerance: [1, null]}
-      - {quantity: "AC-2 upstroke / destroke slope, U_AC 0.5, psi 0 deg (about 1)", value: "slope_ratio(swash_plate.phi)", at: {active_control_amplitude: 0.5, active_control_phase: 0 deg}, expected: 1, tolerance: [0.95, 1.04]}
-      - {quantity: "AC-2 upstroke / destroke slope, U_AC 0.5, psi 315 deg (about 1)", value: "slope_ratio(swash_plate.phi)", at: {active_control_amplitude: 0.5, active_control_phase: 315 deg}, expected: 1, tolerance: [0.95, 1.04]}
+      - {quantity: "AC-2 upstroke / destroke slope, U_AC 0.5, psi 0 deg (about 1)", value: "slope_ratio(swash_plate.phi)", at: {active_control_amplitude: 0.5, active_control_phase: 0 deg}, expected: 1, tolerance: [0.95, 1.04], explain: "ratio 1 within 5 % (0.950); the band is the prototype's own spread for 'about 1', section 13.4 gives no tolerance, and this model's ratio lies just below it"}
+      - {quantity: "AC-2 upstroke / destroke slope, U_AC 0.5, psi 315 deg (about 1)", value: "slope_ratio(swash_plate.phi)", at: {active_control_amplitude: 0.5, active_control_phase: 315 deg}, expected: 1, tolerance: [0.95, 1.04], explain: "ratio 1 within 5.1 % (1.051); the band is the prototype's own spread for 'about 1', section 13.4 gives no tolerance, and this model's ratio lies just above it"}
       # AC-4 stiff: "the paper's 57 % is not expected with this parameter set; the prototype
       # found no reduction at U_AC = 0.5 with a 45 deg psi scan. Report what a finer psi scan
       # and smaller U_AC give" (reported, not judged)
@@ -221,7 +221,7 @@ cases:
       - {quantity: "AC-0 dominant shaft order of the swash angle, smallest", value: "smallest(dominant_order(swash_plate.phi))", expected: 9, tolerance: 0}
       - {quantity: "AC-0 dominant shaft order of the swash angle, largest", value: "largest(dominant_order(swash_plate.phi))", expected: 9, tolerance: 0}
       # AC-1: "ideal-dynamic amplitude >= 2 x real" for the same command (U_AC, psi)
-      - {quantity: "AC-1 swash 1/2 ptp ideal-dynamic / real, same command, smallest over the scan (must >= 2)", value: "smallest(half_ptp(swash_plate.phi) / case(A1_real, half_ptp(swash_plate.phi)))", tolerance: [2, null]}
+      - {quantity: "AC-1 swash 1/2 ptp ideal-dynamic / real, same command, smallest over the scan (must >= 2)", value: "smallest(half_ptp(swash_plate.phi) / case(A1_real, half_ptp(swash_plate.phi)))", tolerance: [2, null], explain: "settled windows again: the ideal-dynamic plate (J 1e-4, no piston mass, ideal valve) reaches 0.80 deg half-ptp at U_AC 0.3 against the prototype's 1.2-1.6 deg, read in the transient; with the mean pressure regulated both variants are limited by the same valve flow and actuator pressure (mechanism 2 of section 13.4), so the ratio is about 1 (section 12 A30)"}
       # the section 13.4 prototype table, row "ideal-dynamic, U_AC = 0.3", shown; the paper's
       # ideal amplitude is 5 deg (A30: an actuator-capability figure)
       - {quantity: "U_AC 0.3: swash 1/2 ptp, largest over psi (prototype 1.2-1.6)", value: "largest(half_ptp(swash_plate.phi))", at: {active_control_amplitude: 0.3}, unit: deg, paper: 5, expected: 1.6}

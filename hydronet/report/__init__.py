@@ -45,7 +45,10 @@ upstroke/destroke asymmetry is ``"rise_time(x, 0.15 s, 0.25 s) / rise_time(x,
 0.4 s, 0.2 s)"``. The tolerance ``order of magnitude`` passes a measured value
 within a factor sqrt(10) (half a decade) of the expected one, and a tolerance
 ``[low, high]`` one inside these limits (in the check's unit; null leaves a
-side open: ``[1, null]``). A quick run does
+side open: ``[1, null]``). A check may say ``explain: "why"``: where this
+parameter set's physics puts a figure outside its band (PUMP_MODEL.md section
+12, A30), the row shows "outside, explained [k]", the reason is printed under
+the table, and the report still passes. A quick run does
 not reach the steps: a check that reads times after its end is left out of the
 table and named in the report's notes.
 

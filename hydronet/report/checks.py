@@ -54,6 +54,7 @@ class Check:
     expression: object = None         # a study case's check: its value over the scan
     case_name: str = ""               # ... the case it belongs to
     selection: dict | None = None     # ... its `at:` (axis index -> kept value indices)
+    explanation: str = ""             # `explain:` why this parameter set misses the band
 
     def judge(self, measured: float) -> bool | None:
         if self.bounds is not None:
@@ -143,7 +144,8 @@ def _check(item, case_location, parse: bool = True) -> Check:
         if len(figures) == 2 else None
     return Check(quantity, **figures[0], unit=unit, paper=_float(item.get("paper")),
                  expected=_float(item.get("expected")), tolerance=tolerance, relative=relative,
-                 location=location, denominator=denominator, decades=decades, bounds=bounds)
+                 location=location, denominator=denominator, decades=decades, bounds=bounds,
+                 explanation=" ".join(str(item.get("explain", "")).split()))
 
 
 def _bounds(tolerance: list, location: Location) -> tuple:

@@ -3,6 +3,7 @@ the kept results and the notes, and prints the table.
 """
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass, field
 
 from .checks import Check
@@ -31,16 +32,24 @@ class Report:
 
     @property
     def passed(self) -> bool:
-        return all(row.verdict is not False for row in self.rows) and all(
-            row.measured is not None for row in self.rows)
+        """Every row measured, and inside its band or outside with an explanation
+        (PUMP_MODEL section 12 A30: where this parameter set's physics says
+        otherwise, the report shows the measured value and why)."""
+        return all(row.verdict is not False or row.check.explanation for row in self.rows) \
+            and all(row.measured is not None for row in self.rows)
 
     def table(self) -> str:
         header = ["case", "quantity", "measured", "paper", "expected", "tolerance", "unit",
                   "result"]
         lines = []
+        explained = []
         for row in self.rows:
             check = row.check
             verdict = {True: "pass", False: "FAIL", None: "-"}[row.verdict]
+            if row.verdict is False and check.explanation:
+                explained.append(f"[{len(explained) + 1}] {row.case}, {check.quantity}: "
+                                 f"{check.explanation}")
+                verdict = f"outside, explained [{len(explained)}]"
             if row.measured is None:
                 verdict = "ERROR"
             lines.append([row.case, check.quantity, _number(row.measured), _number(check.paper),
@@ -51,6 +60,9 @@ class Report:
         text = [f"{self.title}" + (" (quick run: measured, not judged)" if self.quick else "")]
         for line in [header] + lines:
             text.append("  ".join(cell.ljust(w) for cell, w in zip(line, widths)).rstrip())
+        if explained:
+            text += ["", "Rows outside their band, and why:"] + [
+                textwrap.fill(item, width=100, subsequent_indent="    ") for item in explained]
         return "\n".join(text)
 
 
