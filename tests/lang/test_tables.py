@@ -323,14 +323,14 @@ def test_a_misspelt_table_modification_is_named(tmp_path):
 
 
 def test_new_points_are_not_served_from_the_model_cache(tmp_path, monkeypatch):
-    # the cache key is the text of the flat system: it must change with the points
+    # the cache key hashes the flat system: it must change with the points
     monkeypatch.delenv("HYDRONET_NO_CACHE", raising=False)
     monkeypatch.setenv("HYDRONET_CACHE_DIR", str(tmp_path / "cache"))
     first = write_reader(tmp_path, ", curve: [[0, 1], [1, 3]]")
     assert read(hydronet.load(first).compile(), 0.5)[0] == pytest.approx(2.0, abs=1e-15)
     second = write_reader(tmp_path, ", curve: [[0, 1], [1, 5]]")
     assert read(hydronet.load(second).compile(), 0.5)[0] == pytest.approx(3.0, abs=1e-15)
-    assert len(list((tmp_path / "cache" / "models").glob("*.pickle"))) == 2
+    assert len(list((tmp_path / "cache" / "models").glob("*.generated.pickle"))) == 2
 
 
 WRAPPER = """\
