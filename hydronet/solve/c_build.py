@@ -86,35 +86,29 @@ def adapters(library: Path, state_count: int, output_count: int):
         function.argtypes = [ctypes.c_double] + [ctypes.c_void_p] * 4
         function.restype = ctypes.c_int
         functions.append(function)
-    c_derivatives, c_jacobian, c_outputs = functions
-    n, m = state_count, output_count
-    address = _address()
-
-    @numba.njit(RHS_SIGNATURE, error_model="numpy", nogil=True)
-    def derivatives(t, x, p, w):
-        out = np.empty(n)
-        if c_derivatives(t, address(x), address(p), address(w), address(out)) != 0:
-            raise ArithmeticError("the model's derivatives raised (a nonlinear loop did not "
-                                  "converge)")
-        return out
-
-    @numba.njit(JACOBIAN_SIGNATURE, error_model="numpy", nogil=True)
-    def jacobian(t, x, p, w):
-        out = np.empty((n, n))
-        if c_jacobian(t, address(x), address(p), address(w), address(out)) != 0:
-            raise ArithmeticError("the model's jacobian raised (a nonlinear loop did not "
-                                  "converge)")
-        return out
-
-    @numba.njit(RHS_SIGNATURE, error_model="numpy", nogil=True)
-    def outputs(t, x, p, w):
-        out = np.empty(m)
-        if c_outputs(t, address(x), address(p), address(w), address(out)) != 0:
-            raise ArithmeticError("the model's outputs raised (a nonlinear loop did not "
-                                  "converge)")
-        return out
-
+    shapes = {"derivatives": (state_count,), "jacobian": (state_count, state_count),
+              "outputs": (output_count,)}
+    signatures = {"derivatives": RHS_SIGNATURE, "jacobian": JACOBIAN_SIGNATURE,
+                  "outputs": RHS_SIGNATURE}
+    derivatives, jacobian, outputs = (
+        _adapter(numba, function, shapes[name], signatures[name], name)
+        for name, function in zip(FUNCTIONS, functions))
     return derivatives, jacobian, outputs, handle
+
+
+def _adapter(numba, c_function, shape, signature, name):
+    """A numba function of the kernel's signature that calls one C function."""
+    address = _address()
+    message = f"the model's {name} raised (a nonlinear loop did not converge)"
+
+    @numba.njit(signature, error_model="numpy", nogil=True)
+    def call(t, x, p, w):
+        out = np.empty(shape)
+        if c_function(t, address(x), address(p), address(w), address(out)) != 0:
+            raise ArithmeticError(message)
+        return out
+
+    return call
 
 
 _ADDRESS = None
