@@ -1,14 +1,25 @@
-"""The compiled backend: the generated module compiled with numba, integrated in machine code.
+"""The compiled backend: the generated model as machine code, integrated in machine code.
 
-Selected with ``model.compile(backend="compiled")``. It needs numba
-(``pip install numba``); without it the backend reports itself unavailable
-and everything runs on the ``scipy`` reference backend.
+The default backend where numba is installed (``pip install numba``); without
+it the backend reports itself unavailable and everything runs on the ``scipy``
+reference backend. Select it with ``model.compile(backend="compiled")``,
+``--backend compiled`` or ``HYDRONET_BACKEND``.
+
+How the model becomes machine code, first choice first:
+
+* C: the generated Python translated to C (codegen/c.py, statement by
+  statement, the same numbers) and built by the system C compiler
+  (c_build.py); three few-line numba adapters hand it to the kernel. A build
+  takes seconds where numba takes minutes on the pump.
+* numba: where there is no C compiler (or ``HYDRONET_NO_C`` is set), the text
+  has no C translation, or the compiler fails (a warning says so), numba
+  compiles the generated Python itself.
 
 What runs:
 
 * the generated functions ``derivatives``, ``jacobian`` and ``outputs``
   (plain scalar code on ``math``, exactly the text of ``compiled.source``)
-  are compiled by numba with fixed signatures, so that they can be handed to
+  become numba functions of fixed signatures, so that they can be handed to
   the integrator as function pointers;
 * method ``BDF`` is integrated by `compiled_bdf.integrate`, scipy's BDF
   algorithm with the whole step loop in machine code, the analytic Jacobian
@@ -19,7 +30,8 @@ What runs:
   is still Python);
 * outputs are evaluated over the whole trajectory in one compiled loop.
 
-Compilation cache: the generated source is written to
+Compilation cache: the C units and the library go to ``<cache>/c/<key>/``;
+on the numba path the generated source is written to
 ``<cache>/numba/<key>/model_<key>.py`` (key: a hash of the source, this
 module's and numba's versions) and compiled with numba's on-disk cache next
 to it, so a second ``compile()`` of the same circuit, in this process or a
@@ -38,6 +50,7 @@ import sys
 import tempfile
 import threading
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -170,6 +183,10 @@ def _compile_c(generated: GeneratedModel, key: str, started: float):
     try:
         library = c_build.build_library(generated.source, len(generated.state_names), folder)
     except OSError:
+        return None
+    except RuntimeError as error:   # the compiler refused the text: numba takes over
+        warnings.warn(f"hydronet: {error}\nThe compiled backend compiles the Python text with "
+                      "numba instead (slower to build).", RuntimeWarning, stacklevel=2)
         return None
     if library is None:
         return None

@@ -113,3 +113,15 @@ def test_the_backend_uses_c_and_without_a_compiler_numba(tmp_path, monkeypatch):
     # the same arithmetic under the same kernel: the same steps and values
     assert a.statistics.steps == b.statistics.steps
     assert np.allclose(a["chamber.p"], b["chamber.p"], rtol=1e-12, atol=0)
+
+
+@needs_compiler
+def test_a_compiler_that_fails_leaves_the_model_to_numba_with_a_warning(tmp_path, monkeypatch):
+    path = ROOT / "circuits" / "examples" / "orifice_discharge.yaml"
+    monkeypatch.setenv("HYDRONET_CACHE_DIR", str(tmp_path))
+    monkeypatch.setenv("CC", "false")        # a "compiler" that always exits 1
+    monkeypatch.setattr(compiled_backend, "_COMPILED", {})
+    with pytest.warns(RuntimeWarning, match="could not compile"):
+        compiled = hydronet.load(path).compile(backend="compiled")
+    assert compiled.backend.functions.technology == "numba"
+    assert compiled.simulate(t_end=0.01).success
