@@ -552,20 +552,64 @@ class Generator:
                              set(symbols))
 
     def parameters_function(self):
+        """derived_parameters(p): each bound parameter from the ones it reads, in
+        place; the bindings of an array's elements in one loop (codegen/loops.py),
+        reading and writing p by slot (p[190 + 8*i])."""
         lines = ["def derived_parameters(p):",
                  '    """Fills in the parameters bound to expressions of others (in place)."""']
-        bound = [q for q in self.reduced.parameters if q.binding is not None]
-        for parameter in bound:
-            k = self.parameter_index[parameter.symbol]
-            expression = parameter.binding.xreplace(
-                {s: sympy.Symbol(f"__p{self.parameter_index[s]}", real=True)
-                 for s in parameter.binding.free_symbols})
-            text = self._print_with_vector(expression, "p")
-            lines.append(f"    # {parameter.name} = {parameter.binding}  "
-                         f"[{self.describe_file(parameter.location.file)}"
-                         f"{':' + str(parameter.location.line) if parameter.location.line else ''}]")
-            lines.append(f"    p[{k}] = {text}")
+        statements = []
+        for parameter in self.reduced.parameters:
+            if parameter.binding is None:
+                continue
+            where = self.describe_file(parameter.location.file) + (
+                f":{parameter.location.line}" if parameter.location.line else "")
+            statements.append(Statement(parameter.symbol, parameter.binding,
+                                        f"{parameter.name} = {parameter.binding}  [{where}]"))
+        for segment in loops.schedule(statements, self.renamer):
+            if isinstance(segment, loops.Loop):
+                lines += self._parameter_loop(segment)
+                continue
+            slots = {q: f"p[{self.parameter_index[q]}]"
+                     for q in segment.expression.free_symbols | {segment.target}}
+            lines.append(f"    # {segment.comment}")
+            lines.append(f"    {slots[segment.target]} = "
+                         f"{ScalarPrinter(slots).doprint(segment.expression)}")
         lines.append("    return p")
+        return lines
+
+    def _parameter_loop(self, loop) -> list[str]:
+        """One loop of element bindings; unrolled where a parameter's slots are not
+        evenly spaced over the elements."""
+        slots = {}
+        for template in loop.templates:
+            for symbol in template.expression.free_symbols | {template.target}:
+                if not loops.element_pattern(loop.group, "i").search(str(symbol)):
+                    slots[symbol] = f"p[{self.parameter_index[symbol]}]"
+                    continue
+                numbers = [self.parameter_index[loops.concrete(symbol, loop.group, k)]
+                           for k in range(loop.count)]
+                stride = numbers[1] - numbers[0]
+                if numbers != [numbers[0] + stride * k for k in range(loop.count)]:
+                    return self._unrolled_parameters(loop)
+                slots[symbol] = f"p[{numbers[0]} + {stride}*i]"
+        lines = [f"    # {loop.group}[i] for i in 0..{loop.count - 1}: {len(loop.templates)} "
+                 f"bindings, written once for the {loop.count} elements",
+                 f"    for i in range({loop.count}):"]
+        for template in loop.templates:
+            lines.append(f"        # {template.comment}")
+            lines.append(f"        {slots[template.target]} = "
+                         f"{ScalarPrinter(slots).doprint(template.expression)}")
+        return lines
+
+    def _unrolled_parameters(self, loop) -> list[str]:
+        lines = []
+        for unit in zip(*loop.units):
+            for statement in unit:
+                slots = {q: f"p[{self.parameter_index[q]}]"
+                         for q in statement.expression.free_symbols | {statement.target}}
+                lines.append(f"    # {statement.comment}")
+                lines.append(f"    {slots[statement.target]} = "
+                             f"{ScalarPrinter(slots).doprint(statement.expression)}")
         return lines
 
     def _print_with_vector(self, expression, vector: str) -> str:
