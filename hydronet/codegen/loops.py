@@ -154,10 +154,7 @@ class Partials:
         key = (template, self.renamer.symbol(symbol, *element))
         if key not in self.cache:
             self.cache[key] = differentiate(*key)
-        backward = {v: k for k, v in forward.items()}
-        if key[1] is not symbol:
-            backward[key[1]] = symbol
-        return self.cache[key].xreplace(backward)
+        return self.cache[key].xreplace({v: k for k, v in forward.items()})
 
 
 def concrete(template_symbol, group: str, index: int):

@@ -568,14 +568,21 @@ class Generator:
         for segment in loops.schedule(statements, self.renamer):
             if isinstance(segment, loops.Loop):
                 lines += self._parameter_loop(segment)
-                continue
-            slots = {q: f"p[{self.parameter_index[q]}]"
-                     for q in segment.expression.free_symbols | {segment.target}}
-            lines.append(f"    # {segment.comment}")
-            lines.append(f"    {slots[segment.target]} = "
-                         f"{ScalarPrinter(slots).doprint(segment.expression)}")
+            else:
+                lines += self._binding(segment, self._slots(segment), "    ")
         lines.append("    return p")
         return lines
+
+    def _slots(self, statement) -> dict:
+        """Each parameter a binding reads or writes, as its slot p[k]."""
+        return {q: f"p[{self.parameter_index[q]}]"
+                for q in statement.expression.free_symbols | {statement.target}}
+
+    @staticmethod
+    def _binding(statement, slots: dict, indent: str) -> list[str]:
+        return [f"{indent}# {statement.comment}",
+                f"{indent}{slots[statement.target]} = "
+                f"{ScalarPrinter(slots).doprint(statement.expression)}"]
 
     def _parameter_loop(self, loop) -> list[str]:
         """One loop of element bindings; unrolled where a parameter's slots are not
@@ -590,26 +597,15 @@ class Generator:
                            for k in range(loop.count)]
                 stride = numbers[1] - numbers[0]
                 if numbers != [numbers[0] + stride * k for k in range(loop.count)]:
-                    return self._unrolled_parameters(loop)
+                    return [line for unit in zip(*loop.units) for statement in unit
+                            for line in self._binding(statement, self._slots(statement),
+                                                      "    ")]
                 slots[symbol] = f"p[{numbers[0]} + {stride}*i]"
         lines = [f"    # {loop.group}[i] for i in 0..{loop.count - 1}: {len(loop.templates)} "
                  f"bindings, written once for the {loop.count} elements",
                  f"    for i in range({loop.count}):"]
         for template in loop.templates:
-            lines.append(f"        # {template.comment}")
-            lines.append(f"        {slots[template.target]} = "
-                         f"{ScalarPrinter(slots).doprint(template.expression)}")
-        return lines
-
-    def _unrolled_parameters(self, loop) -> list[str]:
-        lines = []
-        for unit in zip(*loop.units):
-            for statement in unit:
-                slots = {q: f"p[{self.parameter_index[q]}]"
-                         for q in statement.expression.free_symbols | {statement.target}}
-                lines.append(f"    # {statement.comment}")
-                lines.append(f"    {slots[statement.target]} = "
-                             f"{ScalarPrinter(slots).doprint(statement.expression)}")
+            lines += self._binding(template, slots, "        ")
         return lines
 
     def _print_with_vector(self, expression, vector: str) -> str:

@@ -58,6 +58,7 @@ import numpy as np
 from ..cache import cache_folder
 from ..codegen.python import GeneratedModel
 from ..results import SolverStatistics
+from . import c_build
 from .registry import register_backend
 from .scipy_backend import ScipyBackend
 
@@ -134,7 +135,6 @@ def _compile(generated: GeneratedModel) -> CompiledFunctions:
     import numba
 
     from . import compiled_bdf
-    from . import c_build
     key = cache_key(generated)
     process_key = (key, c_build.c_compiler() is not None)   # HYDRONET_NO_C may change
     with _LOCK:
@@ -177,7 +177,6 @@ def _compile_c(generated: GeneratedModel, key: str, started: float):
     """The model built by the system C compiler (c_build.py), or None when there
     is no compiler, the cache folder is not writable, or the text has no C
     translation (then numba compiles the Python text itself)."""
-    from . import c_build
     folder = cache_folder() / "c" / key
     built_before = (folder / "model.so").exists()
     try:

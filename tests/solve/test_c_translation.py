@@ -54,8 +54,7 @@ def test_c_functions_give_the_bits_of_the_python_text(path, tmp_path):
             assert np.array_equal(expected, got, equal_nan=True), name
 
 
-def test_python_modulo_and_table_lookups_keep_their_python_meaning():
-    source = '''
+LOOKUPS = '''
 import math
 import numpy as np
 TABLE_T_X = np.array([0.0, 1.0, 3.0])
@@ -64,13 +63,10 @@ TABLE_T_SLOPE = np.array([0.0, 10.0, 10.0, 0.0])
 
 def derivatives(t, x, p, w):
     """doc"""
-    a = (x[0] - 1.5) % 1.0
-    b = np.interp(x[1], TABLE_T_X, TABLE_T_Y)
-    c = TABLE_T_SLOPE[np.searchsorted(TABLE_T_X, x[1], side='right')]
     dx = np.empty(3)
-    dx[0] = a
-    dx[1] = b
-    dx[2] = c
+    dx[0] = (x[0] - 1.5) % 1.0
+    dx[1] = np.interp(x[1], TABLE_T_X, TABLE_T_Y)
+    dx[2] = TABLE_T_SLOPE[np.searchsorted(TABLE_T_X, x[1], side='right')]
     return dx
 
 def jacobian(t, x, p, w):
@@ -83,12 +79,21 @@ def outputs(t, x, p, w):
     y[0] = x[0]
     return y
 '''
-    units = translate(source, 3)
-    assert set(units) == {"derivatives", "jacobian", "outputs"}
-    text = units["derivatives"]
-    assert "out[(1) * 3 + (2)] = 2.0;" in units["jacobian"]
-    assert "hn_mod(" in text and "hn_interp(" in text and "hn_searchsorted_right(" in text
-    assert "static const double TABLE_T_X[3] = {0.0, 1.0, 3.0};" in text
+
+
+@needs_compiler
+@pytest.mark.parametrize("x0, x1", [(-2.7, -1.0), (0.2, 0.0), (1.5, 1.0), (3.9, 2.2), (7.0, 5.0)])
+def test_python_modulo_and_table_lookups_keep_their_python_meaning(tmp_path, x0, x1):
+    # Python's % takes the divisor's sign (C's fmod does not); np.interp clamps at
+    # both ends; the slope table is 0 outside and right-continuous at breakpoints
+    library = c_build.build_library(LOOKUPS, 3, tmp_path / "build")
+    derivatives, jacobian, _ = c_build.adapters(library, 3, 1)[:3]
+    namespace = {}
+    exec(compile(LOOKUPS, "lookups", "exec"), namespace)
+    x, p, w = np.array([x0, x1, 0.0]), np.zeros(1), np.zeros(1)
+    assert np.array_equal(derivatives(0.0, x, p, w), namespace["derivatives"](0.0, x, p, w))
+    assert np.array_equal(jacobian(0.0, x, p, w), namespace["jacobian"](0.0, x, p, w))
+    assert 0.0 <= derivatives(0.0, x, p, w)[0] < 1.0
 
 
 def test_an_unknown_construct_is_refused_so_numba_takes_over():
