@@ -3,15 +3,15 @@
 The generated Python is translated to C (hydronet/codegen/c.py), compiled
 once into a shared library by the system C compiler (``$CC``, else ``cc`` or
 ``gcc``) and kept in the user cache folder under the model's cache key. The
-BDF kernel (compiled_bdf.py) takes the model as three first-class numba
-functions of fixed signatures; here each is a few-line numba adapter that
-calls the library through ctypes. The adapters are the only numba
-compilation per model, so a new circuit costs the C compiler's seconds
-instead of numba's minutes (benchmarks/README.md has the figures).
+BDF kernel (compiled_bdf.py) takes the model as three C function pointers
+of one signature (`CFunction`), so a new circuit costs the C compiler's
+seconds and no numba compilation at all (benchmarks/README.md has the
+figures).
 """
 from __future__ import annotations
 
 import ctypes
+import functools
 import os
 import shutil
 import subprocess
@@ -74,60 +74,68 @@ def build_library(source: str, state_count: int, folder: Path) -> Path | None:
     return library
 
 
-def adapters(library: Path, state_count: int, output_count: int):
-    """(derivatives, jacobian, outputs) as numba functions of the kernel's signatures."""
-    import numba
-
-    from .compiled_bdf import JACOBIAN_SIGNATURE, RHS_SIGNATURE
+def load_functions(library: Path):
+    """(derivatives, jacobian, outputs, handle): the library's functions as
+    first-class numba functions of compiled_bdf.MODEL_SIGNATURE, and the
+    loaded library (keep it while they live)."""
     handle = ctypes.CDLL(str(library))
     functions = []
     for name in FUNCTIONS:
         function = getattr(handle, name)
         function.argtypes = [ctypes.c_double] + [ctypes.c_void_p] * 4
         function.restype = ctypes.c_int
-        functions.append(function)
-    shapes = {"derivatives": (state_count,), "jacobian": (state_count, state_count),
-              "outputs": (output_count,)}
-    signatures = {"derivatives": RHS_SIGNATURE, "jacobian": JACOBIAN_SIGNATURE,
-                  "outputs": RHS_SIGNATURE}
-    derivatives, jacobian, outputs = (
-        _adapter(numba, function, shapes[name], signatures[name], name)
-        for name, function in zip(FUNCTIONS, functions))
-    return derivatives, jacobian, outputs, handle
+        functions.append(_c_function_type()(function, name))
+    return (*functions, handle)
 
 
-def _adapter(numba, c_function, shape, signature, name):
-    """A numba function of the kernel's signature that calls one C function."""
-    address = _address()
-    message = f"the model's {name} raised (a nonlinear loop did not converge)"
+def python_callables(functions, state_count: int, output_count: int) -> tuple:
+    """(derivatives, jacobian, outputs) of `load_functions` as f(t, x, p, w) -> array."""
+    shapes = ((state_count,), (state_count, state_count), (output_count,))
+    return tuple(_python_callable(function, shape) for function, shape in zip(functions, shapes))
 
-    @numba.njit(signature, error_model="numpy", nogil=True)
+
+def _python_callable(function, shape: tuple):
+    """A C function as f(t, x, p, w) -> array, for callers in Python (scipy's
+    Radau and LSODA, tests); ``w`` is updated in place, as by the Python text."""
+    message = f"the model's {function.name} raised (a nonlinear loop did not converge)"
+    c_function = function.function
+
     def call(t, x, p, w):
+        x = np.ascontiguousarray(x, dtype=float)
+        p = np.ascontiguousarray(p, dtype=float)
+        if not (w.dtype == np.float64 and w.flags.c_contiguous):
+            raise TypeError("w must be a contiguous float64 array (it is written in place)")
         out = np.empty(shape)
-        if c_function(t, address(x), address(p), address(w), address(out)) != 0:
+        if c_function(float(t), x.ctypes.data, p.ctypes.data, w.ctypes.data,
+                      out.ctypes.data) != 0:
             raise ArithmeticError(message)
         return out
 
+    call.__name__ = function.name
     return call
 
 
-_ADDRESS = None
+@functools.cache
+def _c_function_type():
+    """The class `CFunction`, made on first use: numba is imported only here."""
+    from numba.core.types import WrapperAddressProtocol
 
+    from .compiled_bdf import MODEL_SIGNATURE
 
-def _address():
-    """A numba intrinsic: the data pointer of a contiguous array, as void*."""
-    global _ADDRESS
-    if _ADDRESS is None:
-        from numba import types
-        from numba.core import cgutils
-        from numba.extending import intrinsic
+    class CFunction(WrapperAddressProtocol):
+        """One C function of the library, as the kernel takes it: numba calls the
+        address directly, so the kernel, compiled once per machine, needs no
+        per-model compilation."""
 
-        @intrinsic
-        def address(typingctx, array):
-            def codegen(context, builder, signature, arguments):
-                view = context.make_array(signature.args[0])(context, builder, arguments[0])
-                return builder.bitcast(view.data, cgutils.voidptr_t)
-            return types.voidptr(array), codegen
+        def __init__(self, function, name: str):
+            self.function = function    # keeps the ctypes object, and its library, alive
+            self.name = name
+            self.address = ctypes.cast(function, ctypes.c_void_p).value
 
-        _ADDRESS = address
-    return _ADDRESS
+        def __wrapper_address__(self) -> int:
+            return self.address
+
+        def signature(self):
+            return MODEL_SIGNATURE
+
+    return CFunction

@@ -9,8 +9,9 @@ How the model becomes machine code, first choice first:
 
 * C: the generated Python translated to C (codegen/c.py, statement by
   statement, the same numbers) and built by the system C compiler
-  (c_build.py); three few-line numba adapters hand it to the kernel. A build
-  takes seconds where numba takes minutes on the pump.
+  (c_build.py); the kernel calls its functions by address. A build takes
+  seconds where numba takes minutes on the pump, and needs no numba
+  compilation at all.
 * numba: where there is no C compiler (or ``HYDRONET_NO_C`` is set), the text
   has no C translation, or the compiler fails (a warning says so), numba
   compiles the generated Python itself.
@@ -19,8 +20,9 @@ What runs:
 
 * the generated functions ``derivatives``, ``jacobian`` and ``outputs``
   (plain scalar code on ``math``, exactly the text of ``compiled.source``)
-  become numba functions of fixed signatures, so that they can be handed to
-  the integrator as function pointers;
+  become machine code of one C signature, status = f(t, x, p, w, out)
+  (compiled_bdf.MODEL_SIGNATURE), handed to the integrator as function
+  pointers;
 * method ``BDF`` is integrated by `compiled_bdf.integrate`, scipy's BDF
   algorithm with the whole step loop in machine code, the analytic Jacobian
   from the generated code, and (by default) CVODE's Newton convergence test
@@ -31,7 +33,8 @@ What runs:
 * outputs are evaluated over the whole trajectory in one compiled loop.
 
 Compilation cache: the C units and the library go to ``<cache>/c/<key>/``;
-on the numba path the generated source is written to
+on the numba path the generated source, with a footer that wraps its
+functions in that signature, is written to
 ``<cache>/numba/<key>/model_<key>.py`` (key: a hash of the source, this
 module's and numba's versions) and compiled with numba's on-disk cache next
 to it, so a second ``compile()`` of the same circuit, in this process or a
@@ -87,17 +90,65 @@ def cache_key(generated: GeneratedModel) -> str:
 
 
 class CompiledFunctions:
-    """The numba-compiled functions of one generated model."""
+    """The machine code of one generated model.
 
-    def __init__(self, derivatives, jacobian, outputs, source_file, seconds, from_cache):
-        self.derivatives = derivatives
-        self.jacobian = jacobian
-        self.outputs = outputs
+    ``kernel``: (derivatives, jacobian, outputs) as the kernel takes them,
+    first-class functions of compiled_bdf.MODEL_SIGNATURE; ``derivatives``,
+    ``jacobian``, ``outputs``: the same code callable from Python as
+    f(t, x, p, w) -> array (scipy's Radau and LSODA, benchmarks, tests).
+    """
+
+    def __init__(self, kernel, python_callables, source_file, seconds, from_cache,
+                 technology):
+        self.kernel = kernel
+        self.derivatives, self.jacobian, self.outputs = python_callables
         self.source_file = source_file
         self.seconds = seconds          # wall time of loading + compiling
-        self.from_cache = from_cache    # True when numba's disk cache had them all
-        self.technology = "numba"       # or "C": the translated text, by the C compiler
-        self.library = None
+        self.from_cache = from_cache    # True when the disk cache had all of it
+        self.technology = technology    # "C" (the system compiler) or "numba"
+        self.library = None             # the loaded C library, kept while these live
+
+
+def _kernel_footer(generated: GeneratedModel, use_cache: bool) -> str:
+    """Text appended to the generated module on the numba path: the generated
+    functions as numba functions, and each wrapped as a C-callable function of
+    the kernel's signature (status = f(t, x, p, w, out); 1 when the model
+    raised), so that numba's disk cache keeps them with the module."""
+    n = len(generated.state_names)
+    shapes = {"derivatives": f"{n}", "jacobian": f"({n}, {n})",
+              "outputs": f"{len(generated.output_names)}"}
+    types = {"derivatives": "float64[::1]", "jacobian": "float64[:, ::1]",
+             "outputs": "float64[::1]"}
+    lines = ["", "",
+             "# " + "-" * 75,
+             "# Added by hydronet/solve/compiled_backend.py for numba, not part of the model:",
+             "# the functions above compiled by numba, and as C-callable functions of the",
+             "# kernel's signature (compiled_bdf.MODEL_SIGNATURE).",
+             "import numba as _numba",
+             "from hydronet.solve.compiled_bdf import MODEL_SIGNATURE as _SIGNATURE",
+             "",
+             # error_model "numpy": x / 0.0 is inf, as in the Python text, whose numbers
+             # are numpy float64 (read from x and p), not Python floats that would raise
+             f"_OPTIONS = {{'error_model': 'numpy', 'cache': {use_cache}}}"]
+    for name in ("derivatives", "jacobian", "outputs"):
+        lines += [
+            f"{name}_numba = _numba.njit('{types[name]}(float64, float64[::1], float64[::1], "
+            f"float64[::1])', nogil=True, **_OPTIONS)({name})",
+            "",
+            "",
+            "@_numba.cfunc(_SIGNATURE, **_OPTIONS)",
+            f"def {name}_for_kernel(t, x_pointer, p_pointer, w_pointer, out_pointer):",
+            f"    x = _numba.carray(x_pointer, {n})",
+            f"    p = _numba.carray(p_pointer, {len(generated.parameter_values)})",
+            f"    w = _numba.carray(w_pointer, {max(generated.work_size, 1)})",
+            f"    out = _numba.carray(out_pointer, {shapes[name]})",
+            "    try:",
+            f"        out[...] = {name}_numba(t, x, p, w)",
+            "    except Exception:  # the model raised: the kernel reports where",
+            "        return 1",
+            "    return 0",
+            ""]
+    return "\n".join(lines)
 
 
 def _write_module(folder: Path, key: str, source: str) -> Path | None:
@@ -130,47 +181,37 @@ def _load_module(path: Path, key: str):
 
 
 def _compile(generated: GeneratedModel) -> CompiledFunctions:
-    """Compiled functions of a generated model: from this process, numba's disk cache,
-    or a fresh compilation."""
-    import numba
-
-    from . import compiled_bdf
+    """Compiled functions of a generated model: from this process, the disk
+    cache, or a fresh compilation (C first, numba where there is no C)."""
     key = cache_key(generated)
     process_key = (key, c_build.c_compiler() is not None)   # HYDRONET_NO_C may change
     with _LOCK:
         cached = _COMPILED.get(process_key)
-        if cached is not None:
-            return cached
-        started = time.perf_counter()
-        compiled = _compile_c(generated, key, started)
-        if compiled is not None:
-            _COMPILED[process_key] = compiled
-            return compiled
-        folder = cache_folder() / "numba" / key
-        path = _write_module(folder, key, generated.source)
-        if path is not None:
-            namespace = vars(_load_module(path, key))
-            use_cache = True
-        else:  # no writable cache folder: compile in memory
-            from ..codegen.module import load_namespace
-            namespace = load_namespace(generated.name, generated.source, generated.source_hash)
-            use_cache = False
-        # error_model "numpy": x / 0.0 is inf, as in the Python text, whose numbers are
-        # numpy float64 (read from x and p), not Python floats that would raise
-        options = {"cache": use_cache, "error_model": "numpy", "nogil": True}
-        functions = []
-        hits = 0
-        for name, signature in (("derivatives", compiled_bdf.RHS_SIGNATURE),
-                                ("jacobian", compiled_bdf.JACOBIAN_SIGNATURE),
-                                ("outputs", compiled_bdf.RHS_SIGNATURE)):
-            dispatcher = numba.njit(signature, **options)(namespace[name])
-            hits += int(bool(dispatcher.stats.cache_hits))
-            functions.append(dispatcher)
-        compiled = CompiledFunctions(*functions, source_file=path,
-                                     seconds=time.perf_counter() - started,
-                                     from_cache=use_cache and hits == 3)
-        _COMPILED[process_key] = compiled
-        return compiled
+        if cached is None:
+            started = time.perf_counter()
+            cached = _compile_c(generated, key, started) or _compile_numba(generated, key,
+                                                                            started)
+            _COMPILED[process_key] = cached
+        return cached
+
+
+def _compile_numba(generated: GeneratedModel, key: str, started: float) -> CompiledFunctions:
+    """numba compiles the generated Python text itself, cached on disk beside it."""
+    folder = cache_folder() / "numba" / key
+    path = _write_module(folder, key, generated.source + _kernel_footer(generated, True))
+    if path is not None:
+        namespace = vars(_load_module(path, key))
+    else:  # no writable cache folder: compile in memory
+        from ..codegen.module import load_namespace
+        text = generated.source + _kernel_footer(generated, False)
+        namespace = load_namespace(generated.name, text, generated.source_hash + "-numba")
+    names = ("derivatives", "jacobian", "outputs")
+    kernel = tuple(namespace[f"{name}_for_kernel"] for name in names)
+    python_callables = tuple(namespace[f"{name}_numba"] for name in names)
+    hits = sum(bool(f.stats.cache_hits) for f in python_callables)
+    return CompiledFunctions(kernel, python_callables, source_file=path,
+                             seconds=time.perf_counter() - started,
+                             from_cache=path is not None and hits == 3, technology="numba")
 
 
 def _compile_c(generated: GeneratedModel, key: str, started: float):
@@ -189,12 +230,14 @@ def _compile_c(generated: GeneratedModel, key: str, started: float):
         return None
     if library is None:
         return None
-    derivatives, jacobian, outputs, handle = c_build.adapters(
-        library, len(generated.state_names), len(generated.output_names))
-    compiled = CompiledFunctions(derivatives, jacobian, outputs, source_file=folder / "derivatives.c",
-                                 seconds=time.perf_counter() - started, from_cache=built_before)
+    *kernel, handle = c_build.load_functions(library)
+    python_callables = c_build.python_callables(kernel, len(generated.state_names),
+                                                len(generated.output_names))
+    compiled = CompiledFunctions(tuple(kernel), python_callables,
+                                 source_file=folder / "derivatives.c",
+                                 seconds=time.perf_counter() - started,
+                                 from_cache=built_before, technology="C")
     compiled.library = handle    # keeps the shared library loaded while the functions live
-    compiled.technology = "C"
     return compiled
 
 
@@ -244,7 +287,7 @@ class CompiledBackend(ScipyBackend):
                    else kernel.kernel_options(**self.kernel_settings))
         started = time.perf_counter()
         times, states, count, status, counts, t_failed, y_failed = kernel.integrate(
-            self.functions.derivatives, self.functions.jacobian, float(t_start), x0,
+            *self.functions.kernel[:2], float(t_start), x0,
             float(t_end), p, w, float(rtol), atol_vector,
             np.inf if max_step is None else float(max_step), grid, options, *self.pattern)
         statistics = SolverStatistics(method=method)
@@ -289,7 +332,7 @@ class CompiledBackend(ScipyBackend):
         w = np.ascontiguousarray(w, dtype=float)
         t = np.ascontiguousarray(t, dtype=float)
         X = np.ascontiguousarray(X, dtype=float).reshape(len(t), len(self.generated.state_names))
-        result = compiled_bdf.evaluate_rows(self.functions.outputs, t, X, p, w,
+        result = compiled_bdf.evaluate_rows(self.functions.kernel[2], t, X, p, w,
                                             len(self.generated.output_names))
         self.output_failure = None
         bad = np.flatnonzero(~np.all(np.isfinite(result), axis=1))

@@ -59,12 +59,13 @@ import math
 
 import numpy as np
 from numba import njit, types
+from numba.extending import intrinsic
 
 __all__ = ["integrate", "evaluate_rows", "elimination_pattern", "kernel_options",
-           "DEFAULT_OPTIONS", "RHS_SIGNATURE", "JACOBIAN_SIGNATURE", "NEWTON_SCIPY",
+           "DEFAULT_OPTIONS", "MODEL_SIGNATURE", "NEWTON_SCIPY",
            "NEWTON_RATE_MEMORY", "STATUS_MESSAGES", "KERNEL_VERSION"]
 
-KERNEL_VERSION = "1"
+KERNEL_VERSION = "2"
 
 NEWTON_SCIPY = 0
 NEWTON_RATE_MEMORY = 1
@@ -110,10 +111,13 @@ EPS = float(np.finfo(float).eps)
 
 _vector = types.float64[::1]
 _matrix = types.float64[:, ::1]
-RHS_SIGNATURE = _vector(types.float64, _vector, _vector, _vector)
-JACOBIAN_SIGNATURE = _matrix(types.float64, _vector, _vector, _vector)
-_RHS = types.FunctionType(RHS_SIGNATURE)
-_JACOBIAN = types.FunctionType(JACOBIAN_SIGNATURE)
+_POINTER = types.CPointer(types.float64)
+# Every model function, C or numba: status = function(t, x, p, w, out), the C
+# signature of codegen/c.py (0: done; otherwise the model raised, e.g. a
+# nonlinear loop did not converge). The kernel is typed on this signature
+# alone, so it is compiled once per machine whatever the model is.
+MODEL_SIGNATURE = types.int32(types.float64, _POINTER, _POINTER, _POINTER, _POINTER)
+_MODEL = types.FunctionType(MODEL_SIGNATURE)
 _RESULT = types.Tuple((_vector, _matrix, types.int64, types.int64, types.int64[::1],
                        types.float64, _vector))
 
@@ -145,16 +149,23 @@ def _all_finite(values):
     return True
 
 
+@intrinsic
+def _address(typingctx, array):
+    """The data pointer of a contiguous float64 array, as the C functions take it."""
+    def codegen(context, builder, signature, arguments):
+        return context.make_array(signature.args[0])(context, builder, arguments[0]).data
+    return _POINTER(array), codegen
+
+
 @njit(cache=True)
 def _guarded(function, t, y, p, w, fallback):
-    """(function(t, y, p, w), True), or (fallback, False) when the model raises.
-    One place for the kernel's exception handling: numba catches the model's
-    exception here, and the kernel reports it as MODEL_ERROR with where it
-    happened, keeping what it computed."""
-    try:
-        return function(t, y, p, w), True
-    except Exception:
+    """(function's result at (t, y), True), or (fallback, False) when the model
+    raises. One place for the kernel's exception handling: the kernel reports
+    a raise as MODEL_ERROR with where it happened, keeping what it computed."""
+    out = np.empty_like(fallback)
+    if function(t, _address(y), _address(p), _address(w), _address(out)) != 0:
         return fallback, False
+    return out, True
 
 
 @njit(cache=True)
@@ -358,7 +369,7 @@ def _interpolate(t_query, t, h, order, d, out):
 _INDEX = types.int64[::1]
 
 
-@njit(_RESULT(_RHS, _JACOBIAN, types.float64, _vector, types.float64, _vector, _vector,
+@njit(_RESULT(_MODEL, _MODEL, types.float64, _vector, types.float64, _vector, _vector,
               types.float64, _vector, types.float64, _vector, _vector,
               _INDEX, _INDEX, _INDEX, _INDEX, _INDEX), cache=True)
 def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_times,
@@ -761,15 +772,13 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     return times, states, count, status, statistics, t_failed, y_failed
 
 
-@njit(_matrix(_RHS, _vector, _matrix, _vector, _vector, types.int64), cache=True)
+@njit(_matrix(_MODEL, _vector, _matrix, _vector, _vector, types.int64), cache=True)
 def evaluate_rows(outputs, t, states, p, w, n_outputs):
     """outputs(t[k], states[k], p, w) for every row; NaN where the model raises
     (only after a failure, at the failing point)."""
     result = np.empty((t.size, n_outputs))
     for k in range(t.size):
-        try:
-            row = outputs(t[k], states[k], p, w)
-            result[k, :] = row
-        except Exception:
-            result[k, :] = np.nan
+        row = result[k]
+        if outputs(t[k], _address(states[k]), _address(p), _address(w), _address(row)) != 0:
+            row[:] = np.nan
     return result

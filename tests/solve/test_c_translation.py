@@ -40,7 +40,8 @@ def test_c_functions_give_the_bits_of_the_python_text(path, tmp_path):
     n = len(generated.state_names)
     library = c_build.build_library(generated.source, n, tmp_path / "build")
     assert library is not None and library.exists()
-    c_functions = c_build.adapters(library, n, len(generated.output_names))[:3]
+    c_functions = c_build.python_callables(c_build.load_functions(library)[:3], n,
+                                           len(generated.output_names))
     python = _python_functions(generated)
     p = python["derived_parameters"](np.array(generated.parameter_values, dtype=float))
     x0 = python["initial_state"](p)
@@ -87,7 +88,7 @@ def test_python_modulo_and_table_lookups_keep_their_python_meaning(tmp_path, x0,
     # Python's % takes the divisor's sign (C's fmod does not); np.interp clamps at
     # both ends; the slope table is 0 outside and right-continuous at breakpoints
     library = c_build.build_library(LOOKUPS, 3, tmp_path / "build")
-    derivatives, jacobian, _ = c_build.adapters(library, 3, 1)[:3]
+    derivatives, jacobian, _ = c_build.python_callables(c_build.load_functions(library)[:3], 3, 1)
     namespace = {}
     exec(compile(LOOKUPS, "lookups", "exec"), namespace)
     x, p, w = np.array([x0, x1, 0.0]), np.zeros(1), np.zeros(1)

@@ -157,7 +157,8 @@ def test_a_second_compile_loads_machine_code_from_the_disk_cache(monkeypatch, tm
     key = compiled_backend.cache_key(first.generated)
     if technology == "numba":
         module_file = tmp_path / "numba" / key / f"model_{key}.py"
-        assert module_file.read_text() == first.source  # the cached text is the generated text
+        # the cached text is the generated text, and the footer that wraps it for the kernel
+        assert module_file.read_text().startswith(first.source + "\n\n# ---")
     else:
         assert (tmp_path / "c" / key / "model.so").is_file()
         assert "int derivatives(double t" in (tmp_path / "c" / key / "derivatives.c").read_text()
