@@ -70,14 +70,15 @@ def model_key(flat) -> str:
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
 
-def load_generated(flat):
+def load_generated(key: str, flat_of):
     """(reduced, generated) from the cache, or None. ``reduced`` is a callable
     that reads the reduced system when something asks for it (error messages,
     ``compiled.reduced``): simulating needs only the generated model, and
-    unpickling sympy expressions is most of a warm compile."""
+    unpickling sympy expressions is most of a warm compile. ``flat_of()``
+    gives the flat system (which the load cache may not have built yet)."""
     if os.environ.get("HYDRONET_NO_CACHE"):
         return None
-    stem = cache_folder() / "models" / model_key(flat)
+    stem = cache_folder() / "models" / key
     try:
         with Path(f"{stem}.generated.pickle").open("rb") as handle:
             generated = pickle.load(handle)
@@ -85,6 +86,7 @@ def load_generated(flat):
         return None
 
     def reduced():
+        flat = flat_of()
         try:
             with Path(f"{stem}.reduced.pickle").open("rb") as handle:
                 system = pickle.load(handle)
@@ -98,11 +100,10 @@ def load_generated(flat):
     return reduced, generated
 
 
-def store_generated(flat, reduced, generated) -> None:
+def store_generated(key: str, flat, reduced, generated) -> None:
     if os.environ.get("HYDRONET_NO_CACHE"):
         return
     folder = cache_folder() / "models"
-    key = model_key(flat)
     try:
         folder.mkdir(parents=True, exist_ok=True)
         reduced.flat, generated.reduced = None, None  # put back below and on load

@@ -9,15 +9,19 @@
 """
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
 
-from .cache import load_generated, store_generated
+from . import load_cache
+from .cache import load_generated, model_key, store_generated
 from .codegen import GeneratedModel, generate
 from .errors import AlgebraicLoopError, Location, ParameterError, SimulationError, did_you_mean
+from .lang import file_log
 from .lang.library import Library, builtin_library
 from .network import FlatSystem, flatten
+from .network.flat import FlatSummary
 from .reduce import ImplicitBlock, ReducedSystem, reduce_system
 from .results import Result
 from .solve import default_backend, get_backend
@@ -30,21 +34,67 @@ def load(path, overrides: dict | None = None, library_paths=()) -> "Model":
     overrides: {"instance.parameter": value} applied before flattening (values
     are numbers in SI or quantity text such as "150 bar"); library_paths: extra
     library folders searched before the circuit's folder and HYDRONET_PATH.
+    A circuit whose files have not changed since an earlier load is flattened
+    only when something asks for its flat system (load_cache.py).
     """
     path = Path(path)
+    folders = Library(library_paths, circuit_folder=path.parent).folders
+    key = load_cache.entry_key(path, overrides, folders)
+    entry = load_cache.lookup(key)
+    if entry is not None:
+        return Model(path, None, None, cached=entry,
+                     reload=functools.partial(_parse_and_flatten, path, overrides, library_paths))
+    with file_log.recording() as log:
+        library, flat = _parse_and_flatten(path, overrides, library_paths)
+    model = Model(path, library, flat)
+    load_cache.store(key, load_cache.LoadEntry(log, model.model_key, flat.summary()))
+    return model
+
+
+def _parse_and_flatten(path: Path, overrides, library_paths) -> tuple:
+    """(library, flat system) of a circuit file."""
     library = Library(library_paths, circuit_folder=path.parent)
     definition = library.load_file(path, path.stem)
-    flat = flatten(definition, library, overrides)
-    return Model(path, library, flat)
+    return library, flatten(definition, library, overrides)
 
 
 class Model:
-    """A parsed, validated and flattened circuit."""
+    """A parsed, validated and flattened circuit.
 
-    def __init__(self, path: Path, library: Library, flat: FlatSystem):
+    ``flat`` is the flat system; ``summary`` what simulating needs of it (the
+    flat system itself, or the load cache's copy, which spares the flattening).
+    """
+
+    def __init__(self, path: Path, library: Library | None, flat: FlatSystem | None,
+                 cached: "load_cache.LoadEntry | None" = None, reload=None):
         self.path = path
-        self.library = library
-        self.flat = flat
+        self._library = library
+        self._flat = flat
+        self._cached = cached
+        self._reload = reload
+        self._model_key = cached.model_key if cached is not None else None
+
+    @property
+    def flat(self) -> FlatSystem:
+        if self._flat is None:   # from the load cache: flatten now (the same files)
+            self._library, self._flat = self._reload()
+        return self._flat
+
+    @property
+    def library(self) -> Library:
+        self.flat
+        return self._library
+
+    @property
+    def summary(self) -> FlatSummary:
+        return self._flat if self._flat is not None else self._cached.summary
+
+    @property
+    def model_key(self) -> str:
+        """The model cache's key of the flat system (cache.py)."""
+        if self._model_key is None:
+            self._model_key = model_key(self.flat)
+        return self._model_key
 
     def describe_file(self, file) -> str:
         """A file name for messages and generated code, independent of the machine."""
@@ -65,11 +115,11 @@ class Model:
 
     def compile(self, backend: str | None = None) -> "CompiledModel":
         """Reduce and generate (or take both from the cache), then load the backend."""
-        cached = load_generated(self.flat)
+        cached = load_generated(self.model_key, lambda: self.flat)
         if cached is None:
             reduced = self.reduce()
             generated = generate(reduced, self.describe_file)
-            store_generated(self.flat, reduced, generated)
+            store_generated(self.model_key, self.flat, reduced, generated)
         else:
             reduced, generated = cached
         return CompiledModel(self, reduced, generated, backend or default_backend())
@@ -98,12 +148,12 @@ class CompiledModel:
         if not outputs:
             return
         known = (set(self.generated.state_names) | set(self.generated.output_names)
-                 | set(self.generated.aliases) | set(self.model.flat.node_aliases))
+                 | set(self.generated.aliases) | set(self.model.summary.node_aliases))
         for name in outputs:
             if name not in known:
                 raise ParameterError(f"simulation.outputs names '{name}', which the model does "
                                      "not have." + did_you_mean(name, known),
-                                     location=Location(self.model.flat.file),
+                                     location=Location(self.model.summary.file),
                                      fix="'hydronet codegen FILE --stage reduced' lists them")
 
     @property
@@ -118,7 +168,7 @@ class CompiledModel:
         """The full parameter vector with run-time overrides applied and bound
         parameters derived from them."""
         values = np.array(self.generated.parameter_values, dtype=float)
-        flat = self.model.flat
+        flat = self.model.summary
         for name, value in (params or {}).items():
             if name not in self._parameter_index:
                 raise ParameterError(f"there is no parameter '{name}'."
@@ -161,7 +211,7 @@ class CompiledModel:
 
     def simulate(self, t_end=None, rtol=None, atol=None, method=None, params=None,
                  t_start=None, max_step=None, output_interval=None, x0=None) -> Result:
-        settings = self.model.flat.simulation
+        settings = self.model.summary.simulation
         t_start = settings.t_start if t_start is None else _seconds(t_start, "t_start")
         t_end = settings.t_end if t_end is None else _seconds(t_end, "t_end")
         rtol = settings.rtol if rtol is None else float(rtol)
@@ -172,7 +222,7 @@ class CompiledModel:
                     else _seconds(output_interval, "output_interval"))
         if t_end <= t_start:
             raise ParameterError(f"t_end ({t_end:g} s) must be after t_start ({t_start:g} s)",
-                                 location=Location(self.model.flat.file))
+                                 location=Location(self.model.summary.file))
         self._check_outputs(settings.outputs)
         p = self.parameter_vector(params)
         x = self.backend.initial_state(p) if x0 is None else np.asarray(x0, dtype=float)
@@ -195,7 +245,7 @@ class CompiledModel:
             failure = getattr(self.backend, "output_failure", None)
         result = Result(t=t, states=X, outputs=outputs, state_names=self.generated.state_names,
                         output_names=self.generated.output_names, aliases=self.generated.aliases,
-                        node_aliases=self.model.flat.node_aliases,
+                        node_aliases=self.model.summary.node_aliases,
                         parameters=dict(zip(self.generated.parameter_names, p.tolist())),
                         statistics=statistics, selected=settings.outputs)
         if failure is not None:
@@ -248,6 +298,6 @@ def _failure(compiled: CompiledModel, result: Result, failure) -> SimulationErro
     return SimulationError(
         what,
         t_reached=float(result.t[-1]), worst_states=worst, partial=result,
-        location=Location(compiled.model.flat.file),
+        location=Location(compiled.model.summary.file),
         fix="the partial result is in error.partial; look at the states above, check the "
             "parameters and start values, or try a smaller max_step or another method")

@@ -19,6 +19,7 @@ import re
 from pathlib import Path
 
 from ..errors import LibraryError, Location, SchemaError, did_you_mean
+from . import file_log
 from .circuit_extends import is_circuit_extends, merge_circuit_extends
 from .definitions import Definition, build_definition
 from .schema import parse_file_spec
@@ -65,7 +66,7 @@ class Library:
                                    "e.g. hydraulic/Volume")
         for folder in self.folders:
             candidate = folder / f"{type_name}.yaml"
-            if candidate.is_file():
+            if file_log.is_file(candidate):
                 return candidate
         known = self.all_types()
         raise LibraryError(

@@ -14,6 +14,7 @@ from pathlib import Path
 import yaml
 
 from ..errors import FileFormatError, Location
+from . import file_log
 
 MAX_FILE_BYTES = 1_000_000
 
@@ -153,6 +154,7 @@ def load_yaml(path: str | Path) -> Mapping:
     if len(raw) > MAX_FILE_BYTES:
         raise FileFormatError(f"file is larger than {MAX_FILE_BYTES} bytes",
                               location=Location(str(path)), fix="split it into component files")
+    file_log.record_read(path, raw)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as error:

@@ -85,6 +85,10 @@ class FlatSystem:
     node_aliases: dict = field(default_factory=dict)  # 'outlet.p' -> variable name
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
 
+    def summary(self) -> "FlatSummary":
+        return FlatSummary(self.name, self.file, self.parameters, self.node_aliases,
+                           self.simulation)
+
     def parameter_values(self) -> dict:
         """{symbol: number} for every parameter, bound ones evaluated in order."""
         values: dict = {}
@@ -130,3 +134,17 @@ class FlatSystem:
             lines.append(f"  0 = {equation.residual}")
             lines.append(f"      # {equation.origin}")
         return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class FlatSummary:
+    """What a compiled model needs of its flat system to simulate (the load
+    cache keeps it, hydronet/load_cache.py): the parameters, for run-time
+    overrides and their messages, the node names and the simulation settings.
+    A FlatSystem has the same attributes."""
+
+    name: str
+    file: str
+    parameters: dict
+    node_aliases: dict
+    simulation: SimulationSettings
