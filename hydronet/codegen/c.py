@@ -34,6 +34,7 @@ _C_RESERVED = {"auto", "break", "case", "char", "const", "continue", "default", 
                "struct", "switch", "typedef", "union", "unsigned", "void", "volatile", "while",
                "out", "status"} | _MATH | {"fmin", "fmax", "pow", "y0", "y1", "yn", "j0", "j1",
                                            "jn", "gamma", "lgamma", "round", "trunc", "exp2"}
+_C_RESERVED |= {"hn_mod", "hn_min", "hn_max", "hn_interp", "hn_searchsorted_right"}  # PRELUDE
 
 PRELUDE = r"""/* Translated by hydronet from the generated Python module (same operations,
    same order); the Python text is the one to read. */
@@ -41,6 +42,10 @@ PRELUDE = r"""/* Translated by hydronet from the generated Python module (same o
 #include <string.h>
 
 __attribute__((unused)) static double hn_mod(double a, double b) { return a - b * floor(a / b); }  /* Python's a % b */
+/* Python's min(a, b) and max(a, b), NaN and signed zeros included; inline, where libm's
+   fmin and fmax were calls that took 30 % of the seed bench's derivatives */
+__attribute__((unused)) static inline double hn_min(double a, double b) { return b < a ? b : a; }
+__attribute__((unused)) static inline double hn_max(double a, double b) { return b > a ? b : a; }
 
 __attribute__((unused)) static double hn_interp(double x, const double *xs, const double *ys, int n)
 {   /* np.interp: linear, clamped at both ends */
@@ -334,7 +339,7 @@ class _Function:
             if function.id == "abs" and len(arguments) == 1:
                 return f"fabs({arguments[0]})"
             if function.id in ("min", "max") and len(arguments) >= 2:
-                c_name = "fmin" if function.id == "min" else "fmax"
+                c_name = "hn_min" if function.id == "min" else "hn_max"
                 text = arguments[0]
                 for argument in arguments[1:]:
                     text = f"{c_name}({text}, {argument})"

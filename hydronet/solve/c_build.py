@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ctypes
 import functools
+import hashlib
 import os
 import shutil
 import subprocess
@@ -22,7 +23,18 @@ import numpy as np
 
 from ..codegen.c import FUNCTIONS, Untranslatable, translate
 
-C_FLAGS = ("-O2", "-fPIC", "-fno-math-errno")   # no errno: sqrt and friends inline
+# no errno: sqrt and friends inline; no contraction into fused multiply-adds, which
+# some targets would do by default and which would round differently from Python
+C_FLAGS = ("-O2", "-fPIC", "-fno-math-errno", "-ffp-contract=off")
+
+
+@functools.cache
+def translator_digest() -> str:
+    """Hash of the C translator and the compiler flags: part of the cache key, so
+    that a changed translation never runs a library built by an older one."""
+    from ..codegen import c
+    text = Path(c.__file__).read_text() + " ".join(C_FLAGS)
+    return hashlib.sha256(text.encode()).hexdigest()
 
 
 def c_compiler() -> str | None:

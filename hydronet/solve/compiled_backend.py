@@ -85,7 +85,7 @@ def cache_key(generated: GeneratedModel) -> str:
 
     from . import compiled_bdf
     text = "\n".join([generated.source_hash, BACKEND_VERSION, compiled_bdf.KERNEL_VERSION,
-                      numba.__version__, sys.version.split()[0]])
+                      numba.__version__, sys.version.split()[0], c_build.translator_digest()])
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
 

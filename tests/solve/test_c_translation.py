@@ -7,6 +7,7 @@ does not know a construct or there is no compiler, and report a model that
 raises in C as the Python text would.
 """
 import ast
+import math
 from pathlib import Path
 
 import numpy as np
@@ -95,6 +96,41 @@ def test_python_modulo_and_table_lookups_keep_their_python_meaning(tmp_path, x0,
     assert np.array_equal(derivatives(0.0, x, p, w), namespace["derivatives"](0.0, x, p, w))
     assert np.array_equal(jacobian(0.0, x, p, w), namespace["jacobian"](0.0, x, p, w))
     assert 0.0 <= derivatives(0.0, x, p, w)[0] < 1.0
+
+
+MIN_MAX = '''
+import math
+import numpy as np
+
+def derivatives(t, x, p, w):
+    dx = np.empty(3)
+    dx[0] = min(x[0], x[1])
+    dx[1] = max(x[0], x[1])
+    dx[2] = min(x[0], x[1], x[2])
+    return dx
+
+def jacobian(t, x, p, w):
+    return np.zeros((3, 3))
+
+def outputs(t, x, p, w):
+    return np.empty(1)
+'''
+
+
+@needs_compiler
+@pytest.mark.parametrize("x", [(1.0, 2.0, 0.5), (2.0, 1.0, 3.0), (math.nan, 1.0, 0.0),
+                               (1.0, math.nan, 0.0), (0.0, -0.0, 0.0), (-0.0, 0.0, -0.0)])
+def test_min_and_max_keep_their_python_meaning(tmp_path, x):
+    # Python's min(a, b) is a unless b < a: min(nan, 1) is nan but min(1, nan) is 1, and
+    # min(0.0, -0.0) is 0.0; C's fmin answers 1, 1 and either zero
+    library = c_build.build_library(MIN_MAX, 3, tmp_path / "build")
+    derivatives = c_build.python_callables(c_build.load_functions(library)[:3], 3, 1)[0]
+    namespace = {}
+    exec(compile(MIN_MAX, "min_max", "exec"), namespace)
+    args = (0.0, np.array(x), np.zeros(1), np.zeros(1))
+    got, expected = derivatives(*args), namespace["derivatives"](*args)
+    assert np.array_equal(got, expected, equal_nan=True)
+    assert np.array_equal(np.signbit(got), np.signbit(expected))
 
 
 def test_an_unknown_construct_is_refused_so_numba_takes_over():
