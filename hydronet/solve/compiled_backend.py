@@ -332,11 +332,11 @@ class CompiledBackend(ScipyBackend):
         w = np.ascontiguousarray(w, dtype=float)
         t = np.ascontiguousarray(t, dtype=float)
         X = np.ascontiguousarray(X, dtype=float).reshape(len(t), len(self.generated.state_names))
-        result = compiled_bdf.evaluate_rows(self.functions.kernel[2], t, X, p, w,
-                                            len(self.generated.output_names))
+        result, first_bad = compiled_bdf.evaluate_rows(self.functions.kernel[2], t, X, p, w,
+                                                       len(self.generated.output_names))
         self.output_failure = None
-        bad = np.flatnonzero(~np.all(np.isfinite(result), axis=1))
-        for k in bad[:1]:
+        if first_bad >= 0:
+            k = first_bad
             try:
                 self.python_outputs(float(t[k]), np.array(X[k]), p, np.array(w))
             except (ArithmeticError, ValueError) as error:

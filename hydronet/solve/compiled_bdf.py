@@ -772,13 +772,19 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     return times, states, count, status, statistics, t_failed, y_failed
 
 
-@njit(_matrix(_MODEL, _vector, _matrix, _vector, _vector, types.int64), cache=True)
+@njit(types.Tuple((_matrix, types.int64))(_MODEL, _vector, _matrix, _vector, _vector,
+                                           types.int64), cache=True)
 def evaluate_rows(outputs, t, states, p, w, n_outputs):
-    """outputs(t[k], states[k], p, w) for every row; NaN where the model raises
-    (only after a failure, at the failing point)."""
+    """(outputs(t[k], states[k], p, w) for every row, the first row that is not
+    all finite or -1). A row where the model raises is NaN (only after a
+    failure, at the failing point). Checking here, while the row is in the
+    cache, spares a second pass over the whole table."""
     result = np.empty((t.size, n_outputs))
+    first_bad = -1
     for k in range(t.size):
         row = result[k]
         if outputs(t[k], _address(states[k]), _address(p), _address(w), _address(row)) != 0:
             row[:] = np.nan
-    return result
+        if first_bad < 0 and not _all_finite(row):
+            first_bad = k
+    return result, first_bad

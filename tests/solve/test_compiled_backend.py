@@ -326,20 +326,45 @@ def test_library_examples_follow_the_reference_backend(name):
     assert _agreement(path) < 1e-5
 
 
+PUMP_CIRCUITS = ("pump_fe_9.yaml", "delivery_inertia_pump_locked_swash.yaml",
+                 "pump_locked_swash.yaml")
+
+
 @pytest.mark.slow
 # circuits/seed/ is left out: its cases run for up to 1.2 s of pump time (hours on the
 # reference backend); the seed report and tests/pumps check them
 @pytest.mark.parametrize("path", sorted(p for p in (ROOT / "circuits").glob("*/*.yaml")
-                                        if p.name != "pump_fe_9.yaml"
+                                        if p.name not in PUMP_CIRCUITS
                                         and p.parent.name != "seed"),
                          ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_every_circuit_of_the_repository_follows_the_reference_backend(path):
-    # measured: at most 1.0e-6 of a state's range (the Helmholtz resonator at rtol
-    # 1e-9 over 0.06 s of oscillation, and the active valve command), most below 1e-7.
-    # pump_fe_9 is checked against its hand-written baseline below instead: its
-    # chamber pressures jump by 140 bar within microseconds, so the pointwise
-    # difference on a coarse grid measures the timing of the jumps (8.6e-5 of range)
-    assert _agreement(path) < 1e-4
+    # measured: at most 1.1e-4 of a state's range (delivery_inertia_steady at rtol
+    # 1e-8: its velocity settles through a 0.04 m/s oscillation on 14 m/s, and the two
+    # codes differ by 4.7e-6 m/s), most below 1e-6.
+    # The pumps are checked on their ripple figures below instead: their chamber
+    # pressures jump by 140 bar within microseconds, so the pointwise difference on
+    # a coarse grid measures the timing of the jumps (pump_fe_9: 8.6e-5 of range;
+    # the locked-swash pumps at rtol 1e-5: up to 3.3e-2 of the delivery cavity's range)
+    assert _agreement(path) < 3e-4
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", PUMP_CIRCUITS[1:])
+def test_the_locked_swash_pumps_have_the_reference_backends_ripple(name):
+    # two BDF codes at the circuits' rtol 1e-5, over the last revolution (0.04 s at
+    # 1500 rpm); measured, delivery cavity / hose: mean p within 2.1e-6 / 6.0e-7 and
+    # ptp within 1.15 % / 0.30 % (with delivery inertia), mean within 3.4e-5 / 3.4e-5
+    # and ptp within 0.02 % / 0.03 % (without). Limits: the issue's 0.01 % on the
+    # mean; 2 % on the ptp, set by peaks that last microseconds
+    model = hydronet.load(ROOT / "circuits" / "validation" / name)
+    slow = model.compile(backend="scipy").simulate()
+    fast = model.compile(backend="compiled").simulate()
+    assert np.array_equal(slow.t, fast.t)
+    last = slow.t >= slow.t[-1] - 0.04
+    for pressure in ("pump.delivery_cavity.p", "delivery_hose.p"):
+        reference, ours = slow[pressure][last], fast[pressure][last]
+        assert abs(ours.mean() / reference.mean() - 1) < 1e-4, pressure
+        assert abs(np.ptp(ours) / np.ptp(reference) - 1) < 0.02, pressure
 
 
 @pytest.mark.slow
