@@ -9,6 +9,7 @@ are created, which gives the sparsity pattern for free.
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import sympy
@@ -22,6 +23,14 @@ class Statement:
     expression: sympy.Expr
     comment: str = ""
     plain: bool = False      # printed as it is, kept out of shared-subexpression extraction
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def free_symbols(expression) -> frozenset:
+    """``expression.free_symbols``, remembered: sympy walks the whole tree again
+    on every access, and codegen asks for the symbols of the same statements
+    many times (scheduling, loops, shared subexpressions, function heads)."""
+    return frozenset(expression.free_symbols)
 
 
 def derivative_symbol(target: sympy.Symbol, seed: str) -> sympy.Symbol:
@@ -38,7 +47,7 @@ def propagate(statement: Statement, gradients: dict, seed_names: dict,
     time; codegen/loops.py's Partials does it once per array template).
     """
     total: dict = {}
-    for item in sorted(statement.expression.free_symbols, key=str):
+    for item in sorted(free_symbols(statement.expression), key=str):
         inner = gradients.get(item)
         if not inner:
             continue

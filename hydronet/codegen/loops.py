@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 import networkx
 import sympy
 
-from .forward import Statement
+from .forward import Statement, free_symbols
 
 _LAST_INDEX = re.compile(r"\[(\d+)\](?!.*\[\d+\])")
 
@@ -87,12 +87,68 @@ def element_pattern(group: str, index: int | str):
     return re.compile(r"(?<![\w.\]])" + re.escape(f"{group}[{index}]"))
 
 
+class Substitution:
+    """``expression.xreplace(rule)`` over many expressions, each subexpression
+    rebuilt once.
+
+    xreplace rebuilds every node above a replaced symbol, and each rebuild runs
+    sympy's evaluation and assumption queries again; it also forgets between
+    calls what it rebuilt. The expressions renamed here share much of their
+    structure (the partials of one statement, the statements of one element),
+    so this walks the tree as ``Basic._xreplace`` does, with the same result,
+    but remembers every node it has seen.
+
+    The rule may grow between calls (``extend``) as long as no new key occurs
+    in an expression already substituted: what is remembered then stays what
+    xreplace with the grown rule gives.
+    """
+
+    def __init__(self):
+        self.rule: dict = {}
+        self.results: dict = {}        # node -> (substituted node, changed)
+
+    def extend(self, rule: dict) -> None:
+        self.rule.update(rule)
+
+    def __call__(self, expression):
+        if not self.rule:
+            return expression
+        return self._replace(expression)[0]
+
+    def _replace(self, node):
+        replacement = self.rule.get(node)
+        if replacement is not None:
+            return replacement, True
+        known = self.results.get(node)
+        if known is not None:
+            return known
+        arguments = []
+        changed = False
+        for argument in node.args:
+            if hasattr(argument, "_xreplace"):
+                argument, argument_changed = self._replace(argument)
+                changed |= argument_changed
+            arguments.append(argument)
+        result = (node.func(*arguments), True) if changed else (node, False)
+        self.results[node] = result
+        return result
+
+
 class Renamer:
     """Symbols of one element renamed to the template's [i], with a cache."""
 
     def __init__(self):
         self.cache: dict = {}
         self.expressions: dict = {}
+        self.substitutions: dict = {}   # (group, index) -> Substitution to the template
+
+    def to_template(self, group: str, index: int) -> Substitution:
+        """The renaming of element ``index``'s symbols to [i], one per element, so
+        that subexpressions its statements share are renamed once."""
+        key = (group, index)
+        if key not in self.substitutions:
+            self.substitutions[key] = Substitution()
+        return self.substitutions[key]
 
     def symbol(self, symbol, group: str, index: int):
         key = (symbol, group, index)
@@ -113,13 +169,19 @@ class Renamer:
     def _expression(self, expression, group, index):
         others = re.compile(r"(?<![\w.\]])" + re.escape(group) + r"\[(\d+)\]")
         mapping = {}
-        for item in expression.free_symbols:
+        for item in free_symbols(expression):
             if any(int(k) != index for k in others.findall(str(item))):
                 return None
             renamed = self.symbol(item, group, index)
             if renamed is not item:
                 mapping[item] = renamed
-        return (expression.xreplace(mapping) if mapping else expression), mapping
+        if not mapping:
+            return expression, mapping
+        # the element's renaming only ever gains symbols not seen before (each
+        # symbol is renamed the same way every time), as Substitution requires
+        substitution = self.to_template(group, index)
+        substitution.extend(mapping)
+        return substitution(expression), mapping
 
     def statement(self, statement: Statement, group: str, index: int) -> Statement | None:
         """The template of a statement, or None when it reads another element."""
@@ -140,21 +202,37 @@ class Partials:
 
     def __init__(self, renamer: Renamer):
         self.renamer = renamer
-        self.cache: dict = {}
+        self.cache: dict = {}       # (template, template symbol) -> template partial
+        self.results: dict = {}     # (expression, symbol, element) -> partial
+        self.from_template: dict = {}   # element -> Substitution of [i] by the element
 
     def __call__(self, statement: Statement, symbol):
-        from ..reduce.derivatives import differentiate
+        # The same partial is asked for again by every propagation over a torn
+        # block's inner assignments (by tear, at fixed tears, by state), so
+        # each one is computed, and renamed back, once.
         element = element_of(statement.target)
+        key = (statement.expression, symbol, element)
+        if key not in self.results:
+            self.results[key] = self._partial(statement.expression, symbol, element)
+        return self.results[key]
+
+    def _partial(self, expression, symbol, element):
+        from ..reduce.derivatives import differentiate
         renamed = None
         if element is not None:
-            renamed = self.renamer.expression(statement.expression, *element)
+            renamed = self.renamer.expression(expression, *element)
         if not renamed or not renamed[1]:   # outside arrays, or reads other elements
-            return differentiate(statement.expression, symbol)
+            return differentiate(expression, symbol)
         template, forward = renamed
         key = (template, self.renamer.symbol(symbol, *element))
         if key not in self.cache:
             self.cache[key] = differentiate(*key)
-        return self.cache[key].xreplace({v: k for k, v in forward.items()})
+        # the partials of one element share most of their terms: rename them once
+        if element not in self.from_template:
+            self.from_template[element] = Substitution()
+        back = self.from_template[element]
+        back.extend({v: k for k, v in forward.items()})
+        return back(self.cache[key])
 
 
 def concrete(template_symbol, group: str, index: int):
@@ -163,7 +241,7 @@ def concrete(template_symbol, group: str, index: int):
 
 
 def reads_of(item) -> set:
-    return item.expression.free_symbols if isinstance(item, Statement) else item.reads
+    return free_symbols(item.expression) if isinstance(item, Statement) else item.reads
 
 
 def writes_of(item) -> set:

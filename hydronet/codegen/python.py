@@ -17,6 +17,7 @@ always gives the same text.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import itertools
 from dataclasses import dataclass
@@ -28,7 +29,7 @@ from ..lang.expressions import TIME
 from ..version import __version__ as _version
 from ..reduce.reduced import Assignment, ImplicitBlock, ReducedSystem
 from . import loops
-from .forward import Statement, propagate
+from .forward import Statement, free_symbols, propagate
 from .naming import Namer
 from .printer import ScalarPrinter
 
@@ -72,7 +73,9 @@ class _Names(dict):
 class Generator:
     def __init__(self, reduced: ReducedSystem, describe_file=None):
         self.reduced = reduced
-        self.describe_file = describe_file or (lambda f: Path(f).name if f else "?")
+        describe = describe_file or (lambda f: Path(f).name if f else "?")
+        # one answer per file: describing resolves paths on disk, and every comment asks
+        self.describe_file = functools.lru_cache(maxsize=None)(describe)
         self.namer = Namer()
         self.names = _Names(self.namer)
         self.saved_names: dict = {}
@@ -94,6 +97,7 @@ class Generator:
         self.shared = itertools.count()
         self.renamer = loops.Renamer()      # array elements to their templates, shared
         self.partials = loops.Partials(self.renamer)
+        self.isolated: dict = {}    # Statement -> its statements with branches apart
 
     # ---------------------------------------------------------------- helpers
     def print(self, expression) -> str:
@@ -179,12 +183,12 @@ class Generator:
         shortened = {id(s): e for s, e in zip(statements, reduced)}
         used: set = set()
         for _, expression in replacements:
-            used |= expression.free_symbols
+            used |= free_symbols(expression)
         emitted: set = set()
         lines: list[str] = []
 
         def needed(expression, out):
-            for item in sorted(expression.free_symbols, key=lambda s: order.get(s, -1)):
+            for item in sorted(free_symbols(expression), key=lambda s: order.get(s, -1)):
                 if item in temporary and item not in emitted and item not in out:
                     needed(temporary[item], out)
                     out.append(item)
@@ -202,7 +206,7 @@ class Generator:
                     lines.append(f"{indent}{scalar} = {element}  # read by the loop below")
                 continue
             expression = shortened.get(id(item), item.expression)
-            used |= expression.free_symbols
+            used |= free_symbols(expression)
             shared: list = []
             needed(expression, shared)
             for symbol in shared:
@@ -219,7 +223,7 @@ class Generator:
         group, count = loop.group, loop.count
         inner = indent + "    "
         written = {template.target for template in loop.templates}
-        inputs = sorted({s for template in loop.templates for s in template.expression.free_symbols
+        inputs = sorted({s for template in loop.templates for s in free_symbols(template.expression)
                          if s not in written and loops.element_pattern(group, "i").search(str(s))},
                         key=str)
         lines = [f"{indent}# {group}[i] for i in 0..{count - 1}: {len(loop.templates)} "
@@ -277,26 +281,34 @@ class Generator:
         """
         result = []
         for item in items:
-            if not isinstance(item, Statement) or not item.expression.has(sympy.Piecewise):
+            if not isinstance(item, Statement):
                 result.append(item)
                 continue
-            extracted = []
-            counter = itertools.count()   # per statement, so array elements get equal names
-
-            def lift(expression):
-                if isinstance(expression, sympy.Piecewise):
-                    symbol = sympy.Symbol(f"branch({item.target})#{next(counter)}", real=True)
-                    extracted.append((symbol, expression))
-                    return symbol
-                if not expression.args or expression.is_Atom:
-                    return expression
-                return expression.func(*[lift(argument) for argument in expression.args])
-
-            expression = lift(item.expression)
-            for symbol, piecewise in extracted:
-                result.append(Statement(symbol, piecewise, plain=True))
-            result.append(Statement(item.target, expression, item.comment))
+            # the functions share most statements: each is split once
+            if item not in self.isolated:
+                self.isolated[item] = self._isolated(item)
+            result.extend(self.isolated[item])
         return result
+
+    @staticmethod
+    def _isolated(item: Statement) -> list:
+        if not item.expression.has(sympy.Piecewise):
+            return [item]
+        extracted = []
+        counter = itertools.count()   # per statement, so array elements get equal names
+
+        def lift(expression):
+            if isinstance(expression, sympy.Piecewise):
+                symbol = sympy.Symbol(f"branch({item.target})#{next(counter)}", real=True)
+                extracted.append((symbol, expression))
+                return symbol
+            if not expression.args or expression.is_Atom:
+                return expression
+            return expression.func(*[lift(argument) for argument in expression.args])
+
+        expression = lift(item.expression)
+        return ([Statement(symbol, piecewise, plain=True) for symbol, piecewise in extracted]
+                + [Statement(item.target, expression, item.comment)])
 
     # ------------------------------------------------------------ the steps
     def needed_steps(self, targets: set) -> list:
@@ -308,15 +320,15 @@ class Generator:
             if isinstance(step, Assignment):
                 if step.target in needed:
                     kept.append(step)
-                    needed |= step.expression.free_symbols
+                    needed |= free_symbols(step.expression)
                 continue
             produced = set(step.tearing) | {a.target for a in step.inner}
             if produced & needed:
                 kept.append(step)
                 for assignment in step.inner:
-                    needed |= assignment.expression.free_symbols
+                    needed |= free_symbols(assignment.expression)
                 for residual, _ in step.residuals:
-                    needed |= residual.free_symbols
+                    needed |= free_symbols(residual)
         return kept[::-1]
 
     def primal(self, for_jacobian: bool, indent: str = "    ", everything: bool = False):
@@ -488,7 +500,7 @@ class Generator:
                 lines.append(f"{indent}# {statement.comment}")
             lines.append(f"{indent}{self.names[statement.target]} = "
                          f"{self.print(statement.expression)}")
-            used |= statement.expression.free_symbols
+            used |= free_symbols(statement.expression)
         return lines, used
 
     # ------------------------------------------------------------- functions
@@ -576,7 +588,7 @@ class Generator:
     def _slots(self, statement) -> dict:
         """Each parameter a binding reads or writes, as its slot p[k]."""
         return {q: f"p[{self.parameter_index[q]}]"
-                for q in statement.expression.free_symbols | {statement.target}}
+                for q in free_symbols(statement.expression) | {statement.target}}
 
     @staticmethod
     def _binding(statement, slots: dict, indent: str) -> list[str]:
@@ -589,7 +601,7 @@ class Generator:
         evenly spaced over the elements."""
         slots = {}
         for template in loop.templates:
-            for symbol in template.expression.free_symbols | {template.target}:
+            for symbol in free_symbols(template.expression) | {template.target}:
                 if not loops.element_pattern(loop.group, "i").search(str(symbol)):
                     slots[symbol] = f"p[{self.parameter_index[symbol]}]"
                     continue

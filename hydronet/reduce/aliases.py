@@ -23,11 +23,11 @@ def _as_alias(residual: sympy.Expr, variables: set):
     if not isinstance(residual, sympy.Add) or len(residual.args) != 2:
         return None
     terms = residual.as_coefficients_dict()
-    if len(terms) != 2:
+    # symbols first: sorting by name prints the terms, which is slow for the
+    # large terms of the equations that are not aliases
+    if len(terms) != 2 or not all(term.is_Symbol for term in terms):
         return None
     (first, c1), (second, c2) = sorted(terms.items(), key=lambda item: str(item[0]))
-    if not (first.is_Symbol and second.is_Symbol):
-        return None
     if str(first) not in variables or str(second) not in variables:
         return None
     if abs(c1) != 1 or abs(c2) != 1:
