@@ -8,20 +8,22 @@ Rows, each integrated over [0, 0.2] s at rtol 1e-6, atol 1 Pa, onto the same
 
   numpy + scipy BDF            benchmarks/baselines/pump_fe_9_numpy.py
   CasADi CVODES jit            benchmarks/baselines/pump_fe_9_casadi.py (needs casadi)
-  hydronet compiled            backend "compiled": numba functions, compiled BDF kernel,
-                               CVODE's Newton test (the default)
+  hydronet compiled            backend "compiled": the model as C (or numba where there is
+                               no C compiler), compiled BDF kernel, CVODE's Newton test
+                               (the default)
   hydronet compiled, scipy Newton   the same kernel with scipy's Newton test
-  hydronet numba + scipy BDF   scipy's Python step loop calling the numba functions
-  sksundae CVODE + numba       scikit-sundae's CVODE calling the numba functions through
+  hydronet compiled + scipy BDF   scipy's Python step loop calling the compiled functions
+  sksundae CVODE + compiled    scikit-sundae's CVODE calling the compiled functions through
                                Python callbacks (if scikit-sundae is installed)
   hydronet scipy (reference)   the reference backend: generated Python + scipy BDF
 
 "solve s" is the integration alone (the median over the runs); "setup s" is
 what it takes before it: for the baselines, building the model (CasADi: with
 a cold gcc jit every run); for hydronet, parse + flatten + reduce + codegen +
-numba, measured in fresh processes: "cold" with an empty compilation cache,
-"warm" with the cache filled (median of the runs). "outputs s" is hydronet's
-evaluation of every observable on the grid, which the baselines do not do.
+the backend (C build, or numba), measured in fresh processes: "cold" with an
+empty compilation cache, "warm" with the cache filled (median of the runs).
+"outputs s" is hydronet's evaluation of every observable on the grid, which
+the baselines do not do.
 The machines are shared and noisy: read the ratios.
 
 Exit status 1 if a hydronet row disagrees with a baseline by more than 0.01 %
@@ -76,7 +78,7 @@ def _probe_setup() -> None:
     print(json.dumps({
         "parse_flatten": loaded - started, "reduce": reduced_at - loaded,
         "codegen": generated_at - reduced_at,
-        "numba": functions.seconds, "from_cache": functions.from_cache,
+        "backend": functions.seconds, "from_cache": functions.from_cache,
         # compile() repeats reduce + codegen (the core has no cache for them)
         "setup": (loaded - started) + (done - generated_at),
     }))
@@ -111,8 +113,8 @@ def _hydronet_run(compiled, **overrides):
             "njev": st.jacobian_evaluations, "steps": st.steps}
 
 
-def _scipy_loop_on_numba(compiled):
-    """scipy's BDF step loop (ScipyBackend.integrate) calling the numba functions."""
+def _scipy_loop_on_compiled(compiled):
+    """scipy's BDF step loop (ScipyBackend.integrate) calling the compiled functions."""
     from hydronet.solve.scipy_backend import ScipyBackend
     backend = compiled.backend
     p = compiled.parameter_vector()
@@ -127,7 +129,7 @@ def _scipy_loop_on_numba(compiled):
             "njev": st.jacobian_evaluations, "steps": st.steps}
 
 
-def _sksundae_on_numba(compiled):
+def _sksundae_on_compiled(compiled):
     """scikit-sundae's CVODE (dense, analytic Jacobian) with Python callbacks."""
     import sksundae
     backend = compiled.backend
@@ -186,7 +188,7 @@ def main(argv=None) -> int:
             warm = [_setup_in_fresh_process(cache) for _ in range(runs)]
         setup = {"cold": cold, "warm": {k: statistics.median(w[k] for w in warm)
                                         for k in ("parse_flatten", "reduce", "codegen",
-                                                  "numba", "setup")},
+                                                  "backend", "setup")},
                  "warm_from_cache": all(w["from_cache"] for w in warm)}
 
     # --- the rows, run round-robin (run k of every row, then run k + 1), so that
@@ -218,14 +220,14 @@ def main(argv=None) -> int:
 
         runners += [(main_label, lambda: _hydronet_run(compiled), warm_setup, runs, True),
                     ("hydronet compiled, scipy Newton", scipy_newton, warm_setup, runs, False),
-                    ("hydronet numba + scipy BDF", lambda: _scipy_loop_on_numba(compiled),
+                    ("hydronet compiled + scipy BDF", lambda: _scipy_loop_on_compiled(compiled),
                      None, runs, False)]
         try:
             import sksundae  # noqa: F401
         except ImportError:
             print("note: scikit-sundae row skipped (pip install scikit-sundae)")
         else:
-            runners.append(("sksundae CVODE + numba", lambda: _sksundae_on_numba(compiled),
+            runners.append(("sksundae CVODE + compiled", lambda: _sksundae_on_compiled(compiled),
                             None, runs, False))
     else:
         print("note: numba is not installed: the compiled backend is not available "
@@ -278,8 +280,8 @@ def main(argv=None) -> int:
         cold, warm = setup["cold"], setup["warm"]
         print(f"hydronet setup (fresh processes): cold {cold['setup']:.2f} s = parse+flatten "
               f"{cold['parse_flatten']:.2f} + reduce {cold['reduce']:.2f} + codegen "
-              f"{cold['codegen']:.2f} + numba {cold['numba']:.2f}; warm (median) "
-              f"{warm['setup']:.2f} s, numba {warm['numba']:.3f} s from its cache"
+              f"{cold['codegen']:.2f} + backend {cold['backend']:.2f}; warm (median) "
+              f"{warm['setup']:.2f} s, backend {warm['backend']:.3f} s from its cache"
               + ("" if setup["warm_from_cache"] else " (NOT all from cache!)"))
     if main_row is not None and "casadi" in baselines:
         ratio = main_row["solve"] / baselines["casadi"]["solve"]
