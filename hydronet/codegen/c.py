@@ -6,7 +6,7 @@ same operations in the same order, so both compute the same numbers. The
 translation reads the Python with `ast` and knows exactly the subset that
 hydronet's code generator writes: float assignments, `for i in range(N)`
 loops over arrays, the Newton loops of algebraic loops (``for ... else:
-raise``), conditional expressions, the `math` functions, min/max/abs, `%`
+raise``), conditional expressions and if statements, the `math` functions, min/max/abs, `%`
 with Python's sign rule, and the table lookups `np.interp` / `np.searchsorted`.
 Anything else raises `Untranslatable`, and the caller falls back to numba.
 

@@ -186,6 +186,8 @@ class Generator:
             used |= free_symbols(expression)
         emitted: set = set()
         lines: list[str] = []
+        together = _branches_together(segments)
+        moved = {id(s) for group in together.values() for s in group[1:]}
 
         def needed(expression, out):
             for item in sorted(free_symbols(expression), key=lambda s: order.get(s, -1)):
@@ -205,6 +207,14 @@ class Generator:
                 for scalar, element in self.block_copies.get(position, []):
                     lines.append(f"{indent}{scalar} = {element}  # read by the loop below")
                 continue
+            if id(item) in moved:
+                continue
+            if position in together:
+                group = together[position]
+                for statement in group:
+                    used |= free_symbols(statement.expression)
+                lines += self.branches(group, indent)
+                continue
             expression = shortened.get(id(item), item.expression)
             used |= free_symbols(expression)
             shared: list = []
@@ -216,6 +226,29 @@ class Generator:
                 lines.append(f"{indent}# {item.comment}")
             lines.append(f"{indent}{self.names[item.target]} = {self.print(expression)}")
         return lines, used
+
+    def branches(self, statements: list, indent: str) -> list[str]:
+        """Lifted branches of the same conditions as one if statement: each arm
+        computes the values of all of them, so that what they share (a value and
+        its derivative read the same logarithm) is there for the compiler to share.
+        The values and the order of the tests are those of the conditional
+        expressions they replace, so the numbers are the same."""
+        pieces = statements[0].expression.args
+        lines = []
+        for k, (_, condition) in enumerate(pieces):
+            if k == 0:
+                lines.append(f"{indent}if {self.print(condition)}:")
+            elif condition == sympy.true:
+                lines.append(f"{indent}else:")
+            else:
+                lines.append(f"{indent}elif {self.print(condition)}:")
+            lines += [f"{indent}    {self.names[s.target]} = {self.print(s.expression.args[k][0])}"
+                      for s in statements]
+        if pieces[-1][1] != sympy.true:
+            # no condition held: the conditional expression's value is NaN
+            lines.append(f"{indent}else:")
+            lines += [f"{indent}    {self.names[s.target]} = math.nan" for s in statements]
+        return lines
 
     def loop(self, loop: "loops.Loop", indent: str) -> tuple[list[str], set]:
         """One for-loop over the elements of an array: element inputs read by
@@ -278,6 +311,8 @@ class Generator:
         Shared-subexpression extraction would otherwise hoist a branch's terms
         (a division guarded by the condition, a sqrt of a value that is only
         positive in that branch) out of the branch and evaluate them always.
+        emit() writes branches of the same conditions as one if statement
+        (_branches_together).
         """
         result = []
         for item in items:
@@ -671,6 +706,47 @@ class Generator:
             lines.append(f"    w[{slot}] = {self._print_with_vector(expression, 'p')}  # {tear}")
         lines.append("    return w")
         return lines
+
+
+def _branches_together(segments: list) -> dict:
+    """{position of a lifted branch: [it, the later lifted branches of the same
+    conditions written with it]}, for groups of two or more.
+
+    A later branch joins the group of the first one with its conditions when
+    everything it reads is computed before that first one (or not computed in
+    these segments at all: states, parameters, a loop's element inputs), and
+    its target is read by nothing before its own place; otherwise it opens a
+    group of its own for the branches after it.
+    """
+    written_at: dict = {}       # symbol -> the position that computes it
+    read_first: dict = {}       # symbol -> the first position that reads it
+    for position, segment in enumerate(segments):
+        items = ([s for unit in segment.units for s in unit]
+                 if isinstance(segment, loops.Loop) else [segment])
+        for item in items:
+            for symbol in loops.reads_of(item):
+                read_first.setdefault(symbol, position)
+            for symbol in loops.writes_of(item):
+                # a symbol computed twice counts as computed last: a branch that
+                # computes or reads it stays where it is
+                written_at[symbol] = len(segments) if symbol in written_at else position
+    groups: dict = {}
+    first_of: dict = {}         # conditions -> position of the open group's first branch
+    for position, segment in enumerate(segments):
+        if not (isinstance(segment, Statement) and segment.plain
+                and isinstance(segment.expression, sympy.Piecewise)):
+            continue
+        conditions = tuple(condition for _, condition in segment.expression.args)
+        first = first_of.get(conditions)
+        if first is not None and written_at[segment.target] == position \
+                and read_first.get(segment.target, position) >= position \
+                and all(written_at.get(symbol, -1) < first
+                        for symbol in free_symbols(segment.expression)):
+            groups[first].append(segment)
+            continue
+        first_of[conditions] = position
+        groups[position] = [segment]
+    return {position: group for position, group in groups.items() if len(group) > 1}
 
 
 def _floats(values) -> str:
