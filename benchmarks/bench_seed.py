@@ -1,7 +1,7 @@
 """The pump bench: speed per simulated second, cold and warm compile, and how
 setup grows with the number of pistons (BENCHMARKS.md, "The seed bench").
 
-    python benchmarks/bench_seed.py [--circuit FILE] [--t-end 0.1] [--runs 3] [--backend NAME]
+    python benchmarks/bench_seed.py [--circuit FILE] [--t-end SECONDS] [--runs 3] [--backend NAME]
 
 Each pipeline stage (parse + flatten, reduce, codegen, backend compile) is
 timed apart, for 9, 18 and 36 pistons, with the caches off, so the growth of
@@ -82,24 +82,30 @@ def compile_times(circuit, backend, runs) -> tuple[float, float]:
 
 
 def solve_speed(circuit, backend, t_end, runs) -> dict:
+    """simulate() of the circuit (solve, then every observable on the output grid)."""
     import hydronet
     compiled = hydronet.load(circuit).compile(backend=backend)
+    t_end = t_end or compiled.model.summary.simulation.t_end
     compiled.simulate(t_end=min(t_end, 0.005))  # first call: any lazy compilation
-    walls, result = [], None
+    walls, solves, result = [], [], None
     for _ in range(runs):
         started = time.perf_counter()
         result = compiled.simulate(t_end=t_end)
         walls.append(time.perf_counter() - started)
+        solves.append(result.statistics.solve_seconds)
     wall = statistics.median(walls)
-    return {"wall": wall, "per_simulated_second": wall / t_end, "real_time_factor": t_end / wall,
-            "steps": result.statistics.steps, "rhs": result.statistics.rhs_evaluations,
+    return {"t_end": t_end, "wall": wall, "solve": statistics.median(solves),
+            "per_simulated_second": wall / t_end, "real_time_factor": t_end / wall,
+            "points": len(result.t), "steps": result.statistics.steps,
+            "rhs": result.statistics.rhs_evaluations,
             "jacobians": result.statistics.jacobian_evaluations}
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--circuit", default=str(DEFAULT_CIRCUIT))
-    parser.add_argument("--t-end", type=float, default=0.1, help="simulated seconds per run")
+    parser.add_argument("--t-end", type=float, default=None,
+                        help="simulated seconds per run (default: the circuit's t_end)")
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--pistons", type=int, nargs="*", default=[9, 18, 36])
     parser.add_argument("--piston-parameters", nargs="*", default=list(PISTON_PARAMETERS),
@@ -113,10 +119,11 @@ def main(argv=None) -> int:
           f", backend {backend}, median of {args.runs}")
 
     speed = solve_speed(circuit, backend, args.t_end, args.runs)
-    print(f"solve: {speed['wall']:.3f} s for {args.t_end:g} s simulated = "
+    print(f"simulate: {speed['wall']:.3f} s for {speed['t_end']:g} s simulated = "
           f"{speed['per_simulated_second']:.2f} s per simulated second, "
-          f"{speed['real_time_factor']:.2f} x real time; {speed['steps']} steps, "
-          f"{speed['rhs']} RHS, {speed['jacobians']} Jacobians")
+          f"{speed['real_time_factor']:.2f} x real time (solve {speed['solve']:.3f} s, every "
+          f"observable on {speed['points']} points {speed['wall'] - speed['solve']:.3f} s); "
+          f"{speed['steps']} steps, {speed['rhs']} RHS, {speed['jacobians']} Jacobians")
     cold, warm = compile_times(circuit, backend, args.runs)
     print(f"compile (fresh process, load + compile): cold {cold:.2f} s, warm {warm:.2f} s")
 
