@@ -74,15 +74,18 @@ class Model:
         self._reload = reload
         self._model_key = cached.model_key if cached is not None else None
 
-    @property
-    def flat(self) -> FlatSystem:
+    def _flatten_if_cached(self) -> None:
         if self._flat is None:   # from the load cache: flatten now (the same files)
             self._library, self._flat = self._reload()
+
+    @property
+    def flat(self) -> FlatSystem:
+        self._flatten_if_cached()
         return self._flat
 
     @property
     def library(self) -> Library:
-        self.flat
+        self._flatten_if_cached()
         return self._library
 
     @property
