@@ -111,9 +111,9 @@ class CompiledFunctions:
 
 def _kernel_footer(generated: GeneratedModel, use_cache: bool) -> str:
     """Text appended to the generated module on the numba path: the generated
-    functions as numba functions, and each wrapped as a C-callable function of
-    the kernel's signature (status = f(t, x, p, w, out); 1 when the model
-    raised), so that numba's disk cache keeps them with the module."""
+    functions as numba functions (numba's disk cache keeps them with the
+    module), each wrapped as a C-callable function of the kernel's signature
+    (status = f(t, x, p, w, out); 1 when the model raised)."""
     n = len(generated.state_names)
     shapes = {"derivatives": f"{n}", "jacobian": f"({n}, {n})",
               "outputs": f"{len(generated.output_names)}"}
@@ -175,8 +175,15 @@ def _load_module(path: Path, key: str):
         return module
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)  # our own generated text, never user input
+    # registered before it runs, as an import does: its footer compiles with numba,
+    # which names the module of each function for its cache (unregistered, numba
+    # calls it '<dynamic>' and cannot load the cached functions in a later process)
     sys.modules[name] = module
+    try:
+        spec.loader.exec_module(module)  # our own generated text, never user input
+    except BaseException:
+        del sys.modules[name]
+        raise
     return module
 
 
@@ -321,19 +328,21 @@ class CompiledBackend(ScipyBackend):
                 return f"the model raised {type(error).__name__}: {error}"
         return None
 
-    def evaluate_outputs(self, t, X, p, w) -> np.ndarray:
-        """Every observable at every row, in one compiled loop. As the reference
-        backend, the first row where one cannot be computed becomes
-        ``self.output_failure`` (t, x, message); numba gives NaN where Python
-        raises (math domain error), so a non-finite row is checked with the
-        Python text of the model."""
+    def evaluate_outputs(self, t, X, p, w, columns=None) -> np.ndarray:
+        """The observables (the given columns, default all) at every row, in one
+        compiled loop. As the reference backend, the first row where one cannot
+        be computed becomes ``self.output_failure`` (t, x, message); numba gives
+        NaN where Python raises (math domain error), so a non-finite row is
+        checked with the Python text of the model."""
         from . import compiled_bdf
+        n_outputs = len(self.generated.output_names)
+        columns = np.arange(n_outputs) if columns is None else np.asarray(columns, np.int64)
         p = np.ascontiguousarray(p, dtype=float)
         w = np.ascontiguousarray(w, dtype=float)
         t = np.ascontiguousarray(t, dtype=float)
         X = np.ascontiguousarray(X, dtype=float).reshape(len(t), len(self.generated.state_names))
         result, first_bad = compiled_bdf.evaluate_rows(self.functions.kernel[2], t, X, p, w,
-                                                       len(self.generated.output_names))
+                                                       n_outputs, columns)
         self.output_failure = None
         if first_bad >= 0:
             k = first_bad

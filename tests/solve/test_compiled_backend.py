@@ -6,6 +6,7 @@ caches its compilation, and fails the way the reference backend does.
 Skipped as a whole where numba is not installed: hydronet then runs on scipy.
 """
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -140,6 +141,32 @@ def test_parameter_changes_do_not_recompile(orifice):
     exact = 1e5 + 99e5 * np.exp(-result.t / (2 * TAU))   # tau doubles with V
     assert np.max(np.abs(result["chamber.p"] - exact)) < 1e-6 * 99e5
     assert orifice.backend.functions is before and len(compiled_backend._COMPILED) == count
+
+
+_COMPILE_IN_A_NEW_PROCESS = """
+import sys, hydronet
+model = hydronet.load(sys.argv[1], library_paths=[sys.argv[2]])
+compiled = model.compile(backend="compiled")
+assert compiled.simulate(t_end=0.01).success
+print(compiled.backend.functions.technology, compiled.backend.functions.from_cache)
+"""
+
+
+def test_the_numba_path_loads_its_machine_code_in_a_new_process(tmp_path):
+    # numba names each function's module for its cache; the generated module must be
+    # registered while its footer compiles, or a later process cannot load it back
+    # (fix: "No module named '<dynamic>'" on the second process)
+    import subprocess
+    environment = {**os.environ, "HYDRONET_CACHE_DIR": str(tmp_path), "HYDRONET_NO_C": "1",
+                   "PYTHONPATH": str(ROOT)}
+    environment.pop("HYDRONET_NO_CACHE", None)
+    runs = [subprocess.run([sys.executable, "-c", _COMPILE_IN_A_NEW_PROCESS,
+                            str(DATA / "chain_rule_discharge.yaml"), str(DATA)],
+                           capture_output=True, text=True, env=environment, timeout=600)
+            for _ in range(2)]
+    for run in runs:
+        assert run.returncode == 0, run.stderr[-2000:]
+    assert [run.stdout.split() for run in runs] == [["numba", "False"], ["numba", "True"]]
 
 
 @pytest.mark.parametrize("technology", ["C", "numba"])
