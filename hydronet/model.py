@@ -159,6 +159,26 @@ class CompiledModel:
                                      location=Location(self.model.summary.file),
                                      fix="'hydronet codegen FILE --stage reduced' lists them")
 
+    def _observable_columns(self, observables) -> list[int]:
+        """The output columns the names need (states need none), in the given order."""
+        if isinstance(observables, str):
+            observables = [observables]
+        index = {name: k for k, name in enumerate(self.generated.output_names)}
+        states = set(self.generated.state_names)
+        columns = []
+        for name in observables:
+            variable = self.model.summary.node_aliases.get(name, name)
+            variable = self.generated.aliases.get(variable, (1.0, variable))[1]
+            if variable in index:
+                if index[variable] not in columns:
+                    columns.append(index[variable])
+            elif variable not in states:
+                raise ParameterError(f"observables names '{name}', which the model does not "
+                                     "have." + did_you_mean(name, [*index, *states]),
+                                     location=Location("simulate()"),
+                                     fix="'hydronet codegen FILE --stage reduced' lists them")
+        return columns
+
     @property
     def source(self) -> str:
         return self.generated.source
@@ -213,8 +233,15 @@ class CompiledModel:
         return values
 
     def simulate(self, t_end=None, rtol=None, atol=None, method=None, params=None,
-                 t_start=None, max_step=None, output_interval=None, x0=None) -> Result:
+                 t_start=None, max_step=None, output_interval=None, x0=None,
+                 observables=None) -> Result:
+        """One run. observables: names of the computed variables the result keeps
+        (default: every one; states are always kept). Every one is still computed,
+        so a run whose observables cannot be computed fails either way; keeping
+        few spares their memory (the seed bench: 377 columns, 90 MB for 0.3 s)
+        and the time of writing it."""
         settings = self.model.summary.simulation
+        columns = None if observables is None else self._observable_columns(observables)
         t_start = settings.t_start if t_start is None else _seconds(t_start, "t_start")
         t_end = settings.t_end if t_end is None else _seconds(t_end, "t_end")
         rtol = settings.rtol if rtol is None else float(rtol)
@@ -243,14 +270,17 @@ class CompiledModel:
         atol_vector = atol * np.array(self.generated.state_nominals, dtype=float)
         t, X, statistics, failure = self.backend.integrate(
             p, x, w, t_start, t_end, method, rtol, atol_vector, max_step, output_times)
-        outputs = self.backend.evaluate_outputs(t, X, p, w)
+        outputs = self.backend.evaluate_outputs(t, X, p, w, columns)
         if failure is None:  # an observable that failed on the way is a failure too
             failure = getattr(self.backend, "output_failure", None)
+        names = self.generated.output_names
+        kept = names if columns is None else tuple(names[k] for k in columns)
         result = Result(t=t, states=X, outputs=outputs, state_names=self.generated.state_names,
-                        output_names=self.generated.output_names, aliases=self.generated.aliases,
+                        output_names=kept, aliases=self.generated.aliases,
                         node_aliases=self.model.summary.node_aliases,
                         parameters=dict(zip(self.generated.parameter_names, p.tolist())),
-                        statistics=statistics, selected=settings.outputs)
+                        statistics=statistics, selected=settings.outputs,
+                        not_kept=frozenset(names) - frozenset(kept))
         if failure is not None:
             result.status, result.message = "failed", failure[2]
             raise _failure(self, result, failure)

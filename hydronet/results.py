@@ -50,6 +50,7 @@ class Result:
     status: str = "success"
     message: str = ""
     selected: tuple | None = None      # the circuit's simulation.outputs, written by to_csv
+    not_kept: frozenset = frozenset()  # computed variables simulate(observables=...) left out
 
     def __post_init__(self):
         self._columns = {name: ("state", k) for k, name in enumerate(self.state_names)}
@@ -61,22 +62,32 @@ class Result:
 
     @property
     def names(self) -> list[str]:
-        return list(self.state_names) + list(self.output_names) + list(self.aliases) + list(
-            self.node_aliases)
+        """Every name this result can give (aliases of what it did not keep left out)."""
+        kept = [n for n in (*self.aliases, *self.node_aliases) if self._kept(n)]
+        return list(self.state_names) + list(self.output_names) + kept
+
+    def _kept(self, name: str) -> bool:
+        name = self.node_aliases.get(name, name)
+        return self.aliases.get(name, (1.0, name))[1] not in self.not_kept
 
     def __contains__(self, name: str) -> bool:
-        return (name in self._columns or name in self.aliases or name in self.node_aliases
-                or name == "time")
+        return (name in self._columns or name == "time"
+                or ((name in self.aliases or name in self.node_aliases) and self._kept(name)))
 
     def __getitem__(self, name: str) -> np.ndarray:
         if name in ("time", "t"):
             return self.t
-        sign = 1.0
+        sign, asked = 1.0, name
         if name in self.node_aliases:
             name = self.node_aliases[name]
         if name in self.aliases:
             sign, name = self.aliases[name]
         column = self._columns.get(name)
+        if column is None and name in self.not_kept:
+            raise UnknownVariableError(
+                f"'{asked}' was computed but not kept: this result holds the states and the "
+                f"{len(self.output_names)} observables that simulate(observables=...) named",
+                fix=f"add '{asked}' to observables, or leave observables out to keep every one")
         if column is None:
             raise UnknownVariableError(f"the result has no variable '{name}'."
                                        + did_you_mean(name, self.names),

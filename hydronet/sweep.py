@@ -77,10 +77,14 @@ def sweep(path, cases: list[dict], *, outputs=(), statistic=None, overrides=None
           library_paths=(), backend=None, workers: int | None = None, **options) -> list:
     """Simulate every case (a dict of run-time parameter values); SweepRuns in order.
 
-    options go to CompiledModel.simulate (t_end, rtol, max_step, ...); workers
+    options go to CompiledModel.simulate (t_end, rtol, max_step, observables,
+    ...; without a statistic, observables defaults to outputs); workers
     defaults to the number of cores (1 runs in this process).
     """
     cases = [dict(case) for case in cases]
+    if outputs and statistic is None and "observables" not in options:
+        # only these come back: the others need not be kept (a statistic may read any)
+        options["observables"] = list(outputs)
     workers = workers or os.cpu_count() or 1
     workers = max(1, min(workers, len(cases)))
     setup = (str(path), overrides, tuple(library_paths), backend)

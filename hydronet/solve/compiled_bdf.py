@@ -773,18 +773,20 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
 
 
 @njit(types.Tuple((_matrix, types.int64))(_MODEL, _vector, _matrix, _vector, _vector,
-                                           types.int64), cache=True)
-def evaluate_rows(outputs, t, states, p, w, n_outputs):
-    """(outputs(t[k], states[k], p, w) for every row, the first row that is not
-    all finite or -1). A row where the model raises is NaN (only after a
-    failure, at the failing point). Checking here, while the row is in the
-    cache, spares a second pass over the whole table."""
-    result = np.empty((t.size, n_outputs))
+                                           types.int64, _INDEX), cache=True)
+def evaluate_rows(outputs, t, states, p, w, n_outputs, columns):
+    """(the columns of outputs(t[k], states[k], p, w) for every row, the first
+    row where any output is not finite or -1). Every output is computed, so a
+    row that cannot be is found whichever columns are kept; a row where the
+    model raises is NaN (only after a failure, at the failing point)."""
+    result = np.empty((t.size, columns.size))
+    row = np.empty(n_outputs)
     first_bad = -1
     for k in range(t.size):
-        row = result[k]
         if outputs(t[k], _address(states[k]), _address(p), _address(w), _address(row)) != 0:
             row[:] = np.nan
         if first_bad < 0 and not _all_finite(row):
             first_bad = k
+        for j in range(columns.size):
+            result[k, j] = row[columns[j]]
     return result, first_bad

@@ -117,9 +117,12 @@ class ScipyBackend:
             statistics.lu_decompositions = solver.nlu
         return np.array(times), np.array(values), statistics, failure
 
-    def evaluate_outputs(self, t, X, p, w) -> np.ndarray:
+    def evaluate_outputs(self, t, X, p, w, columns=None) -> np.ndarray:
+        """The observables (the given columns, default all) at every row; every
+        observable is computed, so a row where one cannot be is found anyway."""
         with np.errstate(all="ignore"):
-            return self._evaluate_outputs(t, X, p, w)
+            table = self._evaluate_outputs(t, X, p, w)
+        return table if columns is None else table[:, columns]
 
     def _evaluate_outputs(self, t, X, p, w) -> np.ndarray:
         outputs = self.outputs
