@@ -87,14 +87,18 @@ def solve_speed(circuit, backend, t_end, runs) -> dict:
     compiled = hydronet.load(circuit).compile(backend=backend)
     t_end = t_end or compiled.model.summary.simulation.t_end
     compiled.simulate(t_end=min(t_end, 0.005))  # first call: any lazy compilation
-    walls, solves, result = [], [], None
+    walls, solves, states_only, result = [], [], [], None
     for _ in range(runs):
         started = time.perf_counter()
         result = compiled.simulate(t_end=t_end)
         walls.append(time.perf_counter() - started)
         solves.append(result.statistics.solve_seconds)
+        started = time.perf_counter()
+        compiled.simulate(t_end=t_end, observables=[])   # every observable computed, none kept
+        states_only.append(time.perf_counter() - started)
     wall = statistics.median(walls)
     return {"t_end": t_end, "wall": wall, "solve": statistics.median(solves),
+            "states_only": statistics.median(states_only),
             "per_simulated_second": wall / t_end, "real_time_factor": t_end / wall,
             "points": len(result.t), "steps": result.statistics.steps,
             "rhs": result.statistics.rhs_evaluations,
@@ -124,6 +128,8 @@ def main(argv=None) -> int:
           f"{speed['real_time_factor']:.2f} x real time (solve {speed['solve']:.3f} s, every "
           f"observable on {speed['points']} points {speed['wall'] - speed['solve']:.3f} s); "
           f"{speed['steps']} steps, {speed['rhs']} RHS, {speed['jacobians']} Jacobians")
+    print(f"simulate keeping the states only (observables=[]): {speed['states_only']:.3f} s = "
+          f"{speed['t_end'] / speed['states_only']:.2f} x real time")
     cold, warm = compile_times(circuit, backend, args.runs)
     print(f"compile (fresh process, load + compile): cold {cold:.2f} s, warm {warm:.2f} s")
 
