@@ -59,13 +59,13 @@ def digest(data: bytes) -> str:
 def unchanged(log: FileLog) -> bool:
     """True when every file of the log reads the same bytes and every probe
     gives the same answer."""
-    for name, expected in log.probes.items():
-        if Path(name).is_file() != expected:
-            return False
-    for name, expected in log.reads.items():
-        try:
+    try:
+        for name, expected in log.probes.items():
+            if Path(name).is_file() != expected:
+                return False
+        for name, expected in log.reads.items():
             if digest(Path(name).read_bytes()) != expected:
                 return False
-        except OSError:
-            return False
+    except OSError:  # unreadable now: a fresh load says what is wrong with it
+        return False
     return True
