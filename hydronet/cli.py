@@ -42,12 +42,18 @@ def _load(args, **kwargs):
                 library_paths=args.lib or (), **kwargs)
 
 
+BACKEND_HELP = ("solver backend: compiled or scipy (default: $HYDRONET_BACKEND, else "
+                "compiled where numba is installed, else scipy)")
+
+
 def command_run(args) -> int:
     model = _load(args)
     compiled = model.compile(backend=args.backend)
+    observables = None if args.observables is None else [
+        name.strip() for name in args.observables.split(",") if name.strip()]
     result = compiled.simulate(t_end=args.t_end, method=args.method, rtol=args.rtol,
-                               atol=args.atol, max_step=args.max_step)
-    print(f"{model.flat.name}: {Path(args.file)}")
+                               atol=args.atol, max_step=args.max_step, observables=observables)
+    print(f"{model.summary.name}: {Path(args.file)}")
     print(result.summary())
     if args.output:
         path = result.to_csv(args.output)
@@ -217,7 +223,10 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--rtol", type=float)
     run.add_argument("--atol", type=float)
     run.add_argument("--max-step", help="largest solver step (e.g. '20 us')")
-    run.add_argument("--backend", default=None, help="solver backend (default: scipy)")
+    run.add_argument("--backend", default=None, help=BACKEND_HELP)
+    run.add_argument("--observables", metavar="NAME,...",
+                     help="keep only these computed variables (states are always kept; "
+                          "every one is still computed)")
     run.set_defaults(handler=command_run)
 
     check = with_file("check", "parse and analyse a circuit without simulating")
@@ -236,7 +245,7 @@ def parser() -> argparse.ArgumentParser:
                        help="what to report of each output (default: its final value)")
     sweep.add_argument("--t-end", help="end time (e.g. 0.2 or '200 ms')")
     sweep.add_argument("--workers", type=int, help="processes (default: one per core)")
-    sweep.add_argument("--backend", default=None)
+    sweep.add_argument("--backend", default=None, help=BACKEND_HELP)
     sweep.add_argument("--csv", help="write the table as CSV")
     sweep.set_defaults(handler=command_sweep)
 
@@ -247,7 +256,7 @@ def parser() -> argparse.ArgumentParser:
                         help="the short CI variant of every case: measured, not judged")
     report.add_argument("--case", action="append", help="run only this case (repeatable)")
     report.add_argument("--workers", type=int, help="processes (default: 2)")
-    report.add_argument("--backend", default=None)
+    report.add_argument("--backend", default=None, help=BACKEND_HELP)
     report.add_argument("--output", metavar="DIR",
                         help="folder for each case's result (CASE.csv) and the PNG figures "
                              "(default: ./report_output/NAME, NAME the report file's stem, "

@@ -23,6 +23,15 @@ def test_run_prints_a_summary_and_writes_csv(tmp_path):
     assert header[:2] == ["time", "chamber.p"]
 
 
+def test_run_keeps_only_the_observables_asked_for(tmp_path):
+    out = tmp_path / "out.csv"
+    assert main(["run", EXAMPLE, "--t-end", "10 ms", "--observables", "orifice.m_flow, drain.p",
+                 "-o", str(out)]) == 0
+    # drain.p is a node name for orifice.b.p; states are always kept
+    assert out.read_text().splitlines()[0].split(",") == ["time", "chamber.p", "orifice.m_flow",
+                                                          "orifice.b.p"]
+
+
 def test_set_overrides_a_parameter_with_units(capsys):
     assert main(["run", EXAMPLE, "--set", "tank.p=50 bar", "--t-end", "1 s"]) == 0
     text = capsys.readouterr().out
@@ -54,6 +63,7 @@ def test_components_lists_the_library(capsys):
     (["run", EXAMPLE, "--set", "chamber.Vx=1"], "Did you mean 'chamber.V'"),
     (["run", EXAMPLE, "--set", "chamber.V=3 bar"], "has dimension"),
     (["run", EXAMPLE, "--set", "novalue"], "NAME=VALUE"),
+    (["run", EXAMPLE, "--observables", "orifice.m_flw"], "Did you mean 'orifice.m_flow'"),
 ])
 def test_user_errors_exit_2_without_traceback(args, expected):
     completed = run(*args)
