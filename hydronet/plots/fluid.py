@@ -81,7 +81,7 @@ def fluid_curves(circuit, parameters=None) -> dict:
     the fluid file's defaults and the circuit's modifications otherwise.
     """
     probe = _probe(Path(circuit).resolve())
-    free = {name for name, parameter in probe.model.flat.parameters.items()
+    free = {name for name, parameter in probe.model.summary.parameters.items()
             if name.startswith("fluid.") and parameter.binding is None}
     params = {name: value for name, value in (parameters or {}).items() if name in free}
     params.update({"probe.lowest_pressure": FLUID_SWEEP[0],
