@@ -28,7 +28,7 @@ from .solve import default_backend, get_backend
 from .units import to_si
 
 
-def load(path, overrides: dict | None = None, library_paths=()) -> "Model":
+def load(path, overrides: dict | None = None, library_paths=()) -> Model:
     """Parse, validate and flatten a circuit file.
 
     overrides: {"instance.parameter": value} applied before flattening (values
@@ -66,7 +66,7 @@ class Model:
     """
 
     def __init__(self, path: Path, library: Library | None, flat: FlatSystem | None,
-                 cached: "load_cache.LoadEntry | None" = None, reload=None):
+                 cached: load_cache.LoadEntry | None = None, reload=None):
         self.path = path
         self._library = library
         self._flat = flat
@@ -116,7 +116,7 @@ class Model:
     def reduce(self) -> ReducedSystem:
         return reduce_system(self.flat)
 
-    def compile(self, backend: str | None = None) -> "CompiledModel":
+    def compile(self, backend: str | None = None) -> CompiledModel:
         """Reduce and generate (or take both from the cache), then load the backend."""
         cached = load_generated(self.model_key, lambda: self.flat)
         if cached is None:

@@ -1,9 +1,10 @@
 """The load cache (hydronet/load_cache.py): a circuit whose files are unchanged
 is not parsed and flattened again, and any change to what the load read (a
 part's text, a file that now shadows a part, the overrides) loads afresh."""
+import pytest
+
 import hydronet
 import hydronet.model as model_module
-import pytest
 from hydronet.errors import ParameterError
 
 CIRCUIT = """\

@@ -132,8 +132,8 @@ def _kernel_footer(generated: GeneratedModel, use_cache: bool) -> str:
              f"_OPTIONS = {{'error_model': 'numpy', 'cache': {use_cache}}}"]
     for name in ("derivatives", "jacobian", "outputs"):
         lines += [
-            f"{name}_numba = _numba.njit('{types[name]}(float64, float64[::1], float64[::1], "
-            f"float64[::1])', nogil=True, **_OPTIONS)({name})",
+            (f"{name}_numba = _numba.njit('{types[name]}(float64, float64[::1], float64[::1], "
+             f"float64[::1])', nogil=True, **_OPTIONS)({name})"),
             "",
             "",
             "@_numba.cfunc(_SIGNATURE, **_OPTIONS)",
