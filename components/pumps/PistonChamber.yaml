@@ -50,6 +50,7 @@ parameters:
   ball_plane_offset: {unit: m, default: 10 mm, doc: 'distance a from the pivot axis to the slipper-ball plane (section 11.2)'}
   max_swash_angle: {unit: rad, default: 17.92 deg, min: 0, max: 1.5, doc: 'alpha_max at which the TDC volume is V_0 (section 11.2)'}
   clearance_volume: {unit: m^3, default: 3 cm^3, min: 0, doc: 'V_0, chamber volume at TDC at full displacement, with the block kidney passage (section 11.2)'}
+  top_dead_centre_position: {unit: m, default: (pitch_radius - eccentricity) * tan(max_swash_angle) + ball_plane_offset / cos(max_swash_angle), doc: 'z at TDC (theta = pi/2) at full displacement (alpha = alpha_max), where the volume is V_0 (section 5); computed from the geometry, once per parameter set rather than at every evaluation'}
   piston_mass: {unit: kg, default: 0.12, min: 0, doc: 'M_p, piston with its slipper (section 11.2)'}
   contact_length: {unit: m, default: 30 mm, min: 0, doc: 'L_p, minimum piston-bore engagement (section 11.2)'}
   radial_clearance: {unit: m, default: 15e-6, min: 1e-7, doc: 'h_p, radial piston clearance (section 11.2)'}
@@ -91,8 +92,7 @@ equations:
       / cos(swash_angle)**3 * swash_rate**2)
   - name: chamber_volume
     eq: >-
-      volume == clearance_volume + pi * piston_diameter**2 / 4 * ((pitch_radius - eccentricity) * tan(max_swash_angle)
-      + ball_plane_offset / cos(max_swash_angle) - z)
+      volume == clearance_volume + pi * piston_diameter**2 / 4 * (top_dead_centre_position - z)
   - {name: displaced_flow, eq: "kinematic_flow == pi * piston_diameter**2 / 4 * z_rate"}
   - name: mass_balance
     eq: "der(p) == fluid.dp_drho(p) / volume * (port.m_flow + fluid.rho(p) * kinematic_flow)"
