@@ -158,14 +158,13 @@ def _address(typingctx, array):
 
 
 @njit(cache=True)
-def _guarded(function, t, y, p, w, fallback):
-    """(function's result at (t, y), True), or (fallback, False) when the model
-    raises. One place for the kernel's exception handling: the kernel reports
-    a raise as MODEL_ERROR with where it happened, keeping what it computed."""
-    out = np.empty_like(fallback)
-    if function(t, _address(y), _address(p), _address(w), _address(out)) != 0:
-        return fallback, False
-    return out, True
+def _call(function, t, y, p, w, out):
+    """function(t, y, p, w) into out; False when the model raised. One place for
+    the kernel's exception handling: the kernel reports a raise as MODEL_ERROR
+    with where it happened, keeping what it computed. Writing into the
+    kernel's own buffers, not a new array a call, keeps allocation and
+    reference counting (atomic instructions) out of the step loop."""
+    return function(t, _address(y), _address(p), _address(w), _address(out)) == 0
 
 
 @njit(cache=True)
@@ -276,16 +275,20 @@ def elimination_pattern(n: int, sparsity) -> tuple:
 
 
 @njit(cache=True)
-def _sparse_factor(a, lower_start, lower_rows, upper_start, upper_columns):
+def _sparse_factor(a, lower_start, lower_rows, upper_start, upper_columns, scale):
     """In-place LU without pivoting on the static pattern (a is already reordered).
     False when a pivot is small against its column (then the dense, pivoted LU
-    is used instead)."""
+    is used instead). "Small" is judged on the matrix in the units of the error
+    test, S^-1 A S with S = diag(scale) (scale in the factorisation's order):
+    in SI units a column mixes Pa/s with m/s, and a raw comparison would refuse
+    every pivot of a spool position whose column holds pressure rates of 1e8."""
     n = a.shape[0]
     for k in range(n):
         pivot = a[k, k]
         largest = abs(pivot)
         for q in range(lower_start[k], lower_start[k + 1]):
-            largest = max(largest, abs(a[lower_rows[q], k]))
+            i = lower_rows[q]
+            largest = max(largest, abs(a[i, k]) * scale[k] / scale[i])
         if pivot == 0.0 or abs(pivot) < 1e-3 * largest:
             return False
         inverse = 1.0 / pivot
@@ -441,8 +444,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     t = t0
     y = y0.copy()
     # --- first derivative, Jacobian and step (scipy's select_initial_step) ---
-    f, ok = _guarded(fun, t, y, p, w, y0)
-    if not ok:
+    f = np.empty(n)
+    if not _call(fun, t, y, p, w, f):
         return times, states, count, MODEL_ERROR, statistics, t, y.copy()
     statistics[0] += 1
     if not _all_finite(f):
@@ -456,8 +459,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, interval)
     y1 = y + h0 * f
-    f1, ok = _guarded(fun, t + h0, y1, p, w, y0)
-    if not ok:
+    f1 = np.empty(n)
+    if not _call(fun, t + h0, y1, p, w, f1):
         return times, states, count, MODEL_ERROR, statistics, t + h0, y1
     statistics[0] += 1
     d2 = _rms(f1 - f, scale) / h0
@@ -466,9 +469,8 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     else:
         h1 = (0.01 / max(d1, d2)) ** 0.5
     h_abs = min(100.0 * h0, h1, interval, max_step)
-    no_jacobian = np.zeros((n, n))
-    jacobian, ok = _guarded(jac, t, y, p, w, no_jacobian)
-    if not ok:
+    jacobian = np.zeros((n, n))
+    if not _call(jac, t, y, p, w, jacobian):
         return times, states, count, MODEL_ERROR, statistics, t, y.copy()
     statistics[1] += 1
 
@@ -542,8 +544,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
             while not converged:
                 if (newton_mode == NEWTON_RATE_MEMORY and not lu_valid and not current_jac
                         and steps_since_jacobian >= steps_between_jacobians):
-                    jacobian, ok = _guarded(jac, t_new, y_predict, p, w, no_jacobian)
-                    if not ok:
+                    if not _call(jac, t_new, y_predict, p, w, jacobian):
                         model_failed = True
                         break
                     statistics[1] += 1
@@ -562,11 +563,12 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                     if use_pattern:  # I - c J reordered, on the static pattern
                         for i in range(n):
                             oi = order_of[i]
+                            permuted[i] = scale[oi]
                             for j in range(n):
                                 lu[i, j] = -c * jacobian[oi, order_of[j]]
                             lu[i, i] += 1.0
                         sparse_lu = _sparse_factor(lu, lower_start, lower_rows,
-                                                   upper_start, upper_columns)
+                                                   upper_start, upper_columns, permuted)
                     if sparse_lu:
                         lu_valid = True
                     else:
@@ -589,8 +591,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                 n_iter = 0
                 for k in range(NEWTON_MAXITER):
                     n_iter = k + 1
-                    f, ok = _guarded(fun, t_new, y_new, p, w, y0)
-                    if not ok:
+                    if not _call(fun, t_new, y_new, p, w, f):
                         model_failed = True
                         break
                     statistics[0] += 1
@@ -650,8 +651,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                 if not converged:
                     if current_jac:
                         break
-                    jacobian, ok = _guarded(jac, t_new, y_predict, p, w, no_jacobian)
-                    if not ok:
+                    if not _call(jac, t_new, y_predict, p, w, jacobian):
                         model_failed = True
                         break
                     statistics[1] += 1
@@ -772,21 +772,27 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     return times, states, count, status, statistics, t_failed, y_failed
 
 
-@njit(types.Tuple((_matrix, types.int64))(_MODEL, _vector, _matrix, _vector, _vector,
-                                           types.int64, _INDEX), cache=True)
-def evaluate_rows(outputs, t, states, p, w, n_outputs, columns):
-    """(the columns of outputs(t[k], states[k], p, w) for every row, the first
-    row where any output is not finite or -1). Every output is computed, so a
+@njit(types.int64(_MODEL, _vector, _matrix, _vector, _vector, types.int64, _INDEX,
+                  types.boolean, _matrix), cache=True)
+def evaluate_rows(outputs, t, states, p, w, n_outputs, columns, every_column, result):
+    """Writes the columns of outputs(t[k], states[k], p, w) into result[k] for
+    every row and returns the first row where any output is not finite, or -1.
+    every_column: all n_outputs outputs in their order, written straight into
+    the rows of result; otherwise each row is computed into a scratch row and
+    the columns are picked from it. Every output is computed either way, so a
     row that cannot be is found whichever columns are kept; a row where the
-    model raises is NaN (only after a failure, at the failing point)."""
-    result = np.empty((t.size, columns.size))
-    row = np.empty(n_outputs)
+    model raises is NaN (only after a failure, at the failing point). The
+    caller allocates result (numpy asks the kernel for huge pages, so a 90 MB
+    result takes 512 times fewer page faults than one allocated here)."""
+    scratch = np.empty(n_outputs)
     first_bad = -1
     for k in range(t.size):
+        row = result[k] if every_column else scratch
         if outputs(t[k], _address(states[k]), _address(p), _address(w), _address(row)) != 0:
             row[:] = np.nan
         if first_bad < 0 and not _all_finite(row):
             first_bad = k
-        for j in range(columns.size):
-            result[k, j] = row[columns[j]]
-    return result, first_bad
+        if not every_column:
+            for j in range(columns.size):
+                result[k, j] = row[columns[j]]
+    return first_bad

@@ -285,7 +285,8 @@ def test_the_sparse_lu_on_the_jacobian_pattern_solves_like_numpy():
     matrix = np.eye(n) - 0.3 * jacobian
     b = rng.normal(size=n)
     lu = matrix[np.ix_(order, order)].copy()
-    assert compiled_bdf._sparse_factor(lu, lower_start, lower_rows, upper_start, upper_columns)
+    assert compiled_bdf._sparse_factor(lu, lower_start, lower_rows, upper_start, upper_columns,
+                                       np.ones(n))
     x = b[order].copy()
     compiled_bdf._sparse_solve(lu, lower_start, lower_rows, upper_start, upper_columns, x)
     solution = np.empty(n)
@@ -295,7 +296,24 @@ def test_the_sparse_lu_on_the_jacobian_pattern_solves_like_numpy():
     swap = np.array([[0.0, 1.0], [1.0, 0.0]])
     pattern = compiled_bdf.elimination_pattern(2, [(0, 1), (1, 0)])
     assert not compiled_bdf._sparse_factor(swap[np.ix_(pattern[0], pattern[0])].copy(),
-                                           *pattern[1:])
+                                           *pattern[1:], np.ones(2))
+
+
+def test_the_sparse_lu_judges_its_pivots_in_the_units_of_the_error_test():
+    # a spool position (m, error scale 1e-9 m) driving a pressure (Pa, scale 10 Pa):
+    # I - c J has a pressure rate of 1e8 Pa per m of stroke under a unit pivot.
+    # Raw, the pivot looks 1e8 times too small; in the units of the error test
+    # (1e8 * 1e-9 / 10 = 0.01 against 1) it is a perfectly good one.
+    matrix = np.array([[1.0, 0.0], [-1e8, 1.0]])
+    order, *structure = compiled_bdf.elimination_pattern(2, [(1, 0)])
+    assert list(order) == [0, 1]
+    assert not compiled_bdf._sparse_factor(matrix.copy(), *structure, np.ones(2))
+    lu = matrix.copy()
+    assert compiled_bdf._sparse_factor(lu, *structure, np.array([1e-9, 10.0]))
+    b = np.array([2e-6, 3e5])
+    x = b.copy()
+    compiled_bdf._sparse_solve(lu, *structure, x)
+    assert np.allclose(x, np.linalg.solve(matrix, b), rtol=1e-14)   # x = (2e-6, 3e5 + 200)
 
 
 def test_without_numba_the_backend_says_so_and_scipy_runs_everything(monkeypatch):
