@@ -336,13 +336,15 @@ class CompiledBackend(ScipyBackend):
         checked with the Python text of the model."""
         from . import compiled_bdf
         n_outputs = len(self.generated.output_names)
+        every_column = columns is None or np.array_equal(columns, np.arange(n_outputs))
         columns = np.arange(n_outputs) if columns is None else np.asarray(columns, np.int64)
         p = np.ascontiguousarray(p, dtype=float)
         w = np.ascontiguousarray(w, dtype=float)
         t = np.ascontiguousarray(t, dtype=float)
         X = np.ascontiguousarray(X, dtype=float).reshape(len(t), len(self.generated.state_names))
-        result, first_bad = compiled_bdf.evaluate_rows(self.functions.kernel[2], t, X, p, w,
-                                                       n_outputs, columns)
+        result = np.empty((len(t), len(columns)))
+        first_bad = compiled_bdf.evaluate_rows(self.functions.kernel[2], t, X, p, w, n_outputs,
+                                               columns, every_column, result)
         self.output_failure = None
         if first_bad >= 0:
             k = first_bad
