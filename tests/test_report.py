@@ -179,6 +179,8 @@ def test_a_step_figure_outside_the_full_run_is_an_error_row(tmp_path):
     ("mean(a) / mean(b) / mean(c)", "more than two figures"),
     ("mean(slow.output, 0.1 s)", "take a variable only"),
     ("rise_time(slow output, 0.05 s, 0.1 s)", "is not a variable name"),
+    ("drift(slow.output, 1)", "optionally a number of revolutions, at least 2"),
+    ("drift(slow.output, 4 s)", "optionally a number of revolutions, at least 2"),
 ])
 def test_bad_step_figure_syntax_is_a_schema_error_at_the_check(tmp_path, value, message):
     path = step_report(tmp_path, ["{quantity: first, value: \"mean(slow.output)\"}",

@@ -115,7 +115,13 @@ cases:
   # (p_d drift per revolution 24 % of ptp at 0.5 s, 1.9 % at 0.7 s, 0.9 % at
   # 0.78 s); the ideal-dynamic case is slower still (2.2 % at 0.78 s). Every
   # case's first row checks that the window is periodic at every scan point
-  # (ripple.periodic_steady: mean and ptp change per revolution <= 2 % of ptp).
+  # (ripple.periodic_steady: the trend of the mean and ptp <= 2 % of ptp per
+  # revolution). The two real-variant cases fit it over the last 4 revolutions
+  # (0.84-1.0 s, 1.04-1.2 s): their stick-slip plate makes each revolution's mean
+  # differ from the last by up to 3 % of ptp with no trend (A1 real, U_AC 0.2,
+  # 17 revolutions, two kernels whose rounding differs), which 2 revolutions
+  # cannot tell from settling; the slope through 4 responds to it 3.2 times less
+  # (1 / sqrt(5) against sqrt(2)) and fully to a trend.
   # Reductions are 1 - X_on / X_off against the case's reference run (section
   # 10.5, A23: ptp and fundamental both). Phases psi are of u_AC = U_AC S(N
   # theta_sh + psi) (section 10.2).
@@ -127,7 +133,7 @@ cases:
     reference: {active_control_amplitude: 0}
     plot: {active_control_amplitude: 0.5, active_control_phase: 345 deg}   # the best p_d fundamental reduction (A1 full report, 2026-12-12)
     checks:
-      - {quantity: "window periodic: largest p_d drift per revolution over the scan", value: "largest(drift(delivery.p))", unit: "%", tolerance: [null, 2]}
+      - {quantity: "window periodic: largest p_d drift per revolution over the scan (trend over 4 revolutions)", value: "largest(drift(delivery.p, 4))", unit: "%", tolerance: [null, 2]}
       # AC-0: "u_AC and the swash oscillation have their fundamental at exactly nN/60" (order 9)
       - {quantity: "AC-0 dominant shaft order of u_AC, smallest over the scan", value: "smallest(dominant_order(active_control_gate.output))", expected: 9, tolerance: 0}
       - {quantity: "AC-0 dominant shaft order of u_AC, largest over the scan", value: "largest(dominant_order(active_control_gate.output))", expected: 9, tolerance: 0}
@@ -173,7 +179,7 @@ cases:
     reference: {active_control_amplitude: 0}
     plot: {active_control_amplitude: 0.5, active_control_phase: 0 deg}   # its best p_d fundamental at U_AC 0.5 (A1 full report, 2026-12-12)
     checks:
-      - {quantity: "window periodic: largest p_d drift per revolution over the scan", value: "largest(drift(delivery.p))", unit: "%", tolerance: [null, 2]}
+      - {quantity: "window periodic: largest p_d drift per revolution over the scan (trend over 4 revolutions)", value: "largest(drift(delivery.p, 4))", unit: "%", tolerance: [null, 2]}
       - {quantity: "AC-0 dominant shaft order of the swash angle, smallest", value: "smallest(dominant_order(swash_plate.phi))", expected: 9, tolerance: 0}
       - {quantity: "AC-0 dominant shaft order of the swash angle, largest", value: "largest(dominant_order(swash_plate.phi))", expected: 9, tolerance: 0}
       # AC-1: "stiff-spring fundamental amplitude > real at every psi" (same command, U_AC 0.5;

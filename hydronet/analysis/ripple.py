@@ -391,11 +391,12 @@ def reduction(value_on, value_off):
 
 @dataclass(frozen=True)
 class PeriodicSteadyResult:
-    """Whether consecutive revolutions repeat, with the drift figures.
+    """Whether the window's revolutions repeat, with the drift figures.
 
-    Drifts are the largest change between consecutive revolutions, in signal
-    units; the relative drifts divide them by the peak-to-peak of the whole
-    window (0 for a constant signal).
+    Drifts are the trends of the revolutions' means and peak-to-peaks: the
+    least-squares slope through them, per revolution, in signal units (for
+    two revolutions, their difference). The relative drifts divide them by
+    the peak-to-peak of the whole window (0 for a constant signal).
     """
 
     is_periodic: bool
@@ -418,14 +419,26 @@ class PeriodicSteadyResult:
                 f"peak-to-peak (tolerance {100 * self.tolerance:.3g} %)")
 
 
+def _trend(values: np.ndarray) -> float:
+    """|least-squares slope| of values against 0, 1, 2, ...; centred, so that
+    equal values give exactly 0 (np.polyfit leaves 3e-16)."""
+    index = np.arange(values.size) - (values.size - 1) / 2
+    return float(abs(np.dot(index, values - values.mean()) / np.dot(index, index)))
+
+
 def periodic_steady(t, signal, shaft_speed, revolutions=2, tolerance=0.02, *,
                     points_per_revolution=2048, t_end=None,
                     interpolation="linear") -> PeriodicSteadyResult:
-    """Check that the last ``revolutions`` repeat: compare consecutive revolutions' means and ptp.
+    """Check that the last ``revolutions`` repeat: the trend of their means and ptp.
 
-    Periodic when both the largest mean change and the largest peak-to-peak
-    change between consecutive revolutions are at most ``tolerance`` times the
-    window's peak-to-peak.
+    Periodic when both the mean and the peak-to-peak drift (least-squares
+    slope through the revolutions' values, per revolution) by at most
+    ``tolerance`` times the window's peak-to-peak. A trend, not the largest
+    change between neighbours: a pump whose swash plate sticks and slips
+    repeats each revolution only to within about 1 % of the ptp (the seed
+    bench's A1 real case: means 149.9-150.1 bar over 17 revolutions, no
+    trend), and over more revolutions the trend tells that scatter from a
+    mean still settling.
     """
     revolutions = _checked_count(revolutions, "revolutions", 2)
     tolerance = float(tolerance)
@@ -436,8 +449,7 @@ def periodic_steady(t, signal, shaft_speed, revolutions=2, tolerance=0.02, *,
     per_revolution = values.reshape(revolutions, -1)
     means = per_revolution.mean(axis=1)
     peak_to_peaks = np.ptp(per_revolution, axis=1)
-    mean_drift = float(np.max(np.abs(np.diff(means))))
-    ptp_drift = float(np.max(np.abs(np.diff(peak_to_peaks))))
+    mean_drift, ptp_drift = _trend(means), _trend(peak_to_peaks)
     scale = float(np.ptp(values))
     relative_mean = mean_drift / scale if scale > 0 else 0.0
     relative_ptp = ptp_drift / scale if scale > 0 else 0.0

@@ -57,9 +57,11 @@ Active-control figures of one run (hydronet.analysis.active_control, PUMP_MODEL.
 d(x)/dt and -d(x)/dt over the window (AC-2), slope_ratio(x) = their ratio;
 dominant_order(x), the shaft order of the largest oscillation of x with the drift of
 its mean removed (AC-0: 9 for a signal at f_r of a 9-piston pump); drift(x), the
-largest change of the mean or the peak-to-peak of x between consecutive revolutions
-of the window as a fraction of its peak-to-peak (ripple.periodic_steady: a periodic
-window has at most 0.02; needs 2 revolutions).
+trend per revolution of the mean or the peak-to-peak of x over the window's revolutions
+as a fraction of their peak-to-peak (ripple.periodic_steady: a periodic window has at
+most 0.02; needs 2 revolutions), and drift(x, N) the same over the last N revolutions
+(a trend through more revolutions tells a mean still settling from the scatter of a
+stick-slip swash plate from one revolution to the next).
 
 Scans and references (the study of section 13.4). A case may carry a parameter grid
 and an uncontrolled reference run:

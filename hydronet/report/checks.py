@@ -28,7 +28,8 @@ STEP_FIGURES = {"value_before": ("step time",),
 _CALL = re.compile(r"^\s*(?P<figure>\w+)\((?P<arguments>[^()]*)\)\s*$")
 _FIGURE_HELP = ("write mean(name), ptp(name), half_ptp(name), rms(name), min(name), max(name), "
                 "final(name), order(name, k), upstroke_slope(name), destroke_slope(name), "
-                "slope_ratio(name), dominant_order(name), drift(name), value_before(name, STEP), "
+                "slope_ratio(name), dominant_order(name), drift(name[, REVOLUTIONS]), "
+                "value_before(name, STEP), "
                 "or value_after, time_10, time_90, rise_time, excursion_min, excursion_max "
                 "(name, STEP, SETTLE), e.g. rise_time(swash_plate.phi, 0.15 s, 0.25 s); or "
                 "FIGURE / FIGURE")
@@ -48,6 +49,7 @@ class Check:
     location: Location
     step_time: float | None = None    # s, the input step of a step figure
     settle: float | None = None       # s, its settle window (all but value_before)
+    revolutions: int | None = None    # drift(name, N): over the last N revolutions
     denominator: Check | None = None  # a ratio: this figure over the denominator's
     decades: bool = False             # tolerance 'order of magnitude': within 10**0.5
     bounds: tuple | None = None       # tolerance [low, high]: absolute limits, None is open
@@ -190,11 +192,21 @@ def _figure(text: str, value: str, location: Location) -> dict:
         raise SchemaError(f"check value '{value}': '{name}' is not a variable name",
                           location=location, fix=_FIGURE_HELP)
     result = {"figure": figure, "variable": name, "order": None}
+    if figure == "drift":
+        if len(rest) > 1 or (rest and not (rest[0].isdigit() and int(rest[0]) >= 2)):
+            raise SchemaError(f"check value '{value}': drift(name) takes a variable and "
+                              "optionally a number of revolutions, at least 2",
+                              location=location,
+                              fix="e.g. drift(delivery.p) over the window's revolutions, or "
+                                  "drift(delivery.p, 4) over the last 4")
+        result["revolutions"] = int(rest[0]) if rest else None
+        return result
     if figure in FIGURES:
         if (figure == "order") != (len(rest) == 1) or len(rest) > 1 or (
                 rest and not rest[0].isdigit()):
-            raise SchemaError("order(name, k) takes a variable and a shaft order; the other "
-                              "figures take a variable only", location=location)
+            raise SchemaError("order(name, k) takes a variable and a shaft order, drift(name, N) "
+                              "a variable and a number of revolutions; the other figures take a "
+                              "variable only", location=location)
         result["order"] = int(rest[0]) if rest else None
         return result
     wanted = STEP_FIGURES[figure]

@@ -56,7 +56,7 @@ def _figure_value(result, check: Check, window: dict) -> float:
         value = float(values[-1])
     elif check.figure in ACTIVE_CONTROL_FIGURES:
         value = _active_control_figure(result.t, values, check.figure, shaft_speed, pistons,
-                                       revolutions)
+                                       revolutions, check.revolutions)
     else:
         metrics = ripple.ripple_metrics(result.t, values, shaft_speed, pistons, revolutions,
                                         orders=(check.order,) if check.order else ())
@@ -69,15 +69,16 @@ def _figure_value(result, check: Check, window: dict) -> float:
     return value
 
 
-def _active_control_figure(t, values, figure, shaft_speed, pistons, revolutions) -> float:
+def _active_control_figure(t, values, figure, shaft_speed, pistons, revolutions,
+                           drift_revolutions=None) -> float:
     """A figure of one run of the active-control study, in SI (PUMP_MODEL.md 10.5, 13.4).
 
     upstroke_slope / destroke_slope: max d(x)/dt and max -d(x)/dt over the window
     (AC-2), slope_ratio their ratio; dominant_order: the shaft order of the largest
     oscillation of x, drift removed (AC-0: N for a signal locked to f_r); drift: the
-    largest change of the mean or of the peak-to-peak of x from one revolution of the
-    window to the next, as a fraction of the window's peak-to-peak
-    (ripple.periodic_steady: a periodic window has at most 0.02).
+    trend per revolution of the mean or of the peak-to-peak of x over the window's
+    revolutions, or the last drift_revolutions (drift(x, N)), as a fraction of their
+    peak-to-peak (ripple.periodic_steady: a periodic window has at most 0.02).
     """
     from ..analysis import active_control
     if figure in ("upstroke_slope", "destroke_slope", "slope_ratio"):
@@ -88,8 +89,9 @@ def _active_control_figure(t, values, figure, shaft_speed, pistons, revolutions)
     if figure == "dominant_order":
         return float(active_control.order_lock(t, values, shaft_speed, pistons,
                                                revolutions).dominant_order)
-    if revolutions < 2:
-        raise ValueError("drift(name) compares consecutive revolutions: the window needs at "
-                         "least 2")
-    settled = ripple.periodic_steady(t, values, shaft_speed, revolutions)
+    span = drift_revolutions or revolutions
+    if span < 2:
+        raise ValueError("drift(name) fits a trend through revolutions: the window needs at "
+                         "least 2, or write drift(name, N) with N >= 2")
+    settled = ripple.periodic_steady(t, values, shaft_speed, span)
     return max(settled.relative_mean_drift, settled.relative_peak_to_peak_drift)

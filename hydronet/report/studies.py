@@ -67,7 +67,8 @@ def _run_figure_value(result, figure: RunFigure, window: dict) -> float:
                              + did_you_mean(figure.variable, result.parameters))
         return float(result.parameters[figure.variable])
     check = Check(str(figure), figure.figure, figure.variable, figure.order, "", None, None,
-                  None, False, Location(), step_time=figure.step_time, settle=figure.settle)
+                  None, False, Location(), step_time=figure.step_time, settle=figure.settle,
+                  revolutions=figure.revolutions)
     value = _figure_value(result, check, window)
     if value is None or not math.isfinite(value):
         raise ValueError(f"{figure} is {value}")

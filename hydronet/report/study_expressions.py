@@ -28,9 +28,11 @@ class RunFigure:
     order: int | None = None
     step_time: float | None = None
     settle: float | None = None
+    revolutions: int | None = None
 
     def __str__(self) -> str:
-        arguments = [self.variable] + ([str(self.order)] if self.order else []) + [
+        counts = [count for count in (self.order, self.revolutions) if count]
+        arguments = [self.variable] + [str(count) for count in counts] + [
             f"{time:g} s" for time in (self.step_time, self.settle) if time is not None]
         return f"{self.figure}({', '.join(arguments)})"
 

@@ -298,6 +298,43 @@ def test_drifting_mean_is_flagged():
     assert result.describe().startswith("not yet periodic")
 
 
+def test_drift_of_a_report_fits_the_trend_over_the_revolutions_it_is_given():
+    """drift(x) over the report window's 2 revolutions is the difference of their
+    means, 2 a; drift(x, 4) the slope through 4 revolutions, 0.4 a (as above); both as
+    a fraction of the peak-to-peak of the revolutions they read."""
+    from hydronet.report.figures import _active_control_figure
+    t = solver_like_grid(0.3, 2e-5, seed=9)
+    periodic = harmonic_signal(SHAFT_SPEED * t, V1_MEAN, V1_HARMONICS)
+    a = 0.01 * np.ptp(periodic[t >= t[-1] - 4 * PERIOD])
+    revolution = np.floor((t - (t[-1] - 4 * PERIOD)) / PERIOD)
+    signal = periodic + np.where(revolution % 2 == 0, a, -a)
+    for span, expected in ((None, 2 * a), (4, 0.4 * a)):
+        ptp = np.ptp(signal[t >= t[-1] - (span or 2) * PERIOD])
+        drift = _active_control_figure(t, signal, "drift", SHAFT_SPEED, 9, 2, span)
+        assert drift == pytest.approx(expected / ptp, rel=0.03)
+
+
+def test_scatter_from_one_revolution_to_the_next_is_not_a_drift():
+    """Revolution means +a, -a, +a, -a about 150 bar, a = 1 % of the ptp: no trend.
+
+    The least-squares slope through (0, a), (1, -a), (2, a), (3, -a) is
+    sum (k - 1.5) y_k / sum (k - 1.5)^2 = (-1.5 + 0.5 + 0.5 - 1.5) a / 5 = -0.4 a,
+    a fifth of the 2 a between neighbours: the window counts as settled at the
+    2 % tolerance, where comparing neighbours would flag it (2 a = 2 % of ptp).
+    """
+    t = solver_like_grid(0.2, 2e-5, seed=8)
+    periodic = harmonic_signal(SHAFT_SPEED * t, V1_MEAN, V1_HARMONICS)
+    scale = np.ptp(periodic[t >= t[-1] - 4 * PERIOD])
+    a = 0.01 * scale
+    revolution = np.floor((t - (t[-1] - 4 * PERIOD)) / PERIOD)
+    signal = periodic + np.where(revolution % 2 == 0, a, -a)
+    result = periodic_steady(t, signal, SHAFT_SPEED, revolutions=4, tolerance=0.02)
+    assert result.mean_drift == pytest.approx(0.4 * a, rel=0.02)
+    assert result.is_periodic
+    neighbours = np.abs(np.diff(result.revolution_means))
+    assert neighbours.max() == pytest.approx(2 * a, rel=0.02)
+
+
 def test_growing_ripple_is_flagged():
     t = solver_like_grid(0.2, 2e-5, seed=8)
     envelope = 1 - np.exp(-t / 0.05)  # ripple still building up
