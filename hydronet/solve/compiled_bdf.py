@@ -162,8 +162,9 @@ def _call(function, t, y, p, w, out):
     """function(t, y, p, w) into out; False when the model raised. One place for
     the kernel's exception handling: the kernel reports a raise as MODEL_ERROR
     with where it happened, keeping what it computed. Writing into the
-    kernel's own buffers, not a new array a call, keeps allocation and
-    reference counting (atomic instructions) out of the step loop."""
+    kernel's own buffers instead of a new array for every call keeps
+    allocation and reference counting (atomic instructions) out of the step
+    loop."""
     return function(t, _address(y), _address(p), _address(w), _address(out)) == 0
 
 
@@ -430,6 +431,7 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
     lu = np.empty((n, n))
     pivots = np.empty(n, dtype=np.int64)
     permuted = np.empty(n)
+    pivot_scale = np.empty(n)  # the error test's scale in the factorisation's order
     use_pattern = order_of.size == n and n > 0
     sparse_lu = False
     y_predict = np.empty(n)
@@ -563,12 +565,12 @@ def integrate(fun, jac, t0, y0, t_bound, p, w, rtol, atol, max_step, output_time
                     if use_pattern:  # I - c J reordered, on the static pattern
                         for i in range(n):
                             oi = order_of[i]
-                            permuted[i] = scale[oi]
+                            pivot_scale[i] = scale[oi]
                             for j in range(n):
                                 lu[i, j] = -c * jacobian[oi, order_of[j]]
                             lu[i, i] += 1.0
                         sparse_lu = _sparse_factor(lu, lower_start, lower_rows,
-                                                   upper_start, upper_columns, permuted)
+                                                   upper_start, upper_columns, pivot_scale)
                     if sparse_lu:
                         lu_valid = True
                     else:
