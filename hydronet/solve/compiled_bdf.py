@@ -2,10 +2,11 @@
 
 The whole step loop (prediction, Newton iteration, error test, step-size and
 order selection, dense output onto the output grid) runs in machine code,
-and it calls the model's numba-compiled ``derivatives`` and ``jacobian``
-through first-class function pointers. So one compiled kernel serves every
-model: it is compiled once per machine and kept in numba's cache, and a new
-model only compiles its own generated functions.
+and it calls the model's ``derivatives`` and ``jacobian`` (built by the C
+compiler, or numba cfuncs where there is none) through function pointers of
+one signature, MODEL_SIGNATURE. So one compiled kernel serves every model: it
+is compiled once per machine and kept in numba's cache, and a new model only
+compiles its own generated functions.
 
 The method is scipy's ``BDF`` (scipy/integrate/_ivp/bdf.py; Shampine and
 Reichelt, "The MATLAB ODE suite", 1997): the numerical differentiation
